@@ -1,0 +1,188 @@
+#include "app/RunCase.hpp"
+
+#include "core/Simulation.hpp"
+#include "io/TimeDirectory.hpp"
+#include "time/RunTime.hpp"
+
+#include <fmt/format.h>
+#include <fmt/ostream.h>
+#include <tbb/global_control.h>
+#include <tbb/info.h>
+
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <ostream>
+
+#ifndef SLUICE_VERSION
+#define SLUICE_VERSION "unknown"
+#endif
+
+namespace sluice {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::atomic<int> stopSignal{0};
+
+std::string duration(double seconds) {
+    const long s = std::lround(seconds);
+    if (s >= 3600) return fmt::format("{}h{:02}m", s / 3600, (s / 60) % 60);
+    if (s >= 60) return fmt::format("{}m{:02}s", s / 60, s % 60);
+    return fmt::format("{}s", s);
+}
+
+std::string startDirectory(const fs::path& caseDir, const ControlDict& control) {
+    const auto times = listTimes(caseDir);
+    if (times.empty())
+        throw CaseError(fmt::format("{}: no time directory to start from (run sluiceParticles to write 0/)",
+                                    caseDir.string()));
+    if (control.startFrom == StartFrom::latestTime) return times.back().second;
+    for (const auto& [t, name] : times)
+        if (std::abs(t - control.startTime) <= 1e-12 * std::max(1.0, std::abs(t))) return name;
+    throw CaseError(fmt::format("system/controlDict: key 'startTime': no time directory {} in {}", control.startTime,
+                                caseDir.string()));
+}
+
+template <int D> Box<D> defaultGrid(const PhysicalProperties& physics, const Particles<D>& P, double support) {
+    Box<D> box;
+    if (physics.domainMin) {
+        for (int k = 0; k < D; ++k) {
+            box.lo[k] = (*physics.domainMin)[k];
+            box.hi[k] = (*physics.domainMax)[k];
+            box.periodic[k] = physics.periodic[k];
+        }
+        return box;
+    }
+    box.lo = P.pos[0];
+    box.hi = P.pos[0];
+    for (const auto& x : P.pos) {
+        box.lo = box.lo.cwiseMin(x);
+        box.hi = box.hi.cwiseMax(x);
+    }
+    // Particles that leave the box are binned into its border cells: correct, only slower.
+    box.lo.array() -= support;
+    box.hi.array() += support;
+    return box;
+}
+
+std::string schemeLine(const SphSchemes& s, double h) {
+    const std::string scheme =
+        s.scheme == SchemeType::riemann
+            ? (s.limiter ? fmt::format("riemann, low-dissipation limiter (eta = {})", s.eta) : "riemann, plain acoustic solver")
+            : fmt::format("weighted (alpha = {})", s.alpha);
+    return fmt::format("{}; kernel {} (h = {:.4g} m); time stepping {}, pair geometry {}", scheme,
+                       Kernel::name(s.kernel), h, s.dualCriteria ? "dual-criteria" : "single-criterion",
+                       s.geometry == PairGeometry::frozen ? "frozen per advection step" : "updated per sub-step");
+}
+
+template <int D> int run(const fs::path& caseDir, const ControlDict& control, const CaseSetup& base,
+                         const std::string& startName, int threads, std::ostream& log) {
+    TimeState<D> start = readTimeDirectory<D>(caseDir / startName);
+    CaseSetup setup = base;
+    setup.dx = start.info.spacing;
+    if (!(setup.dx > 0)) throw CaseError(fmt::format("{}/time: key 'spacing': missing or not positive", startName));
+    setup.hasWalls = start.particles.nWall() > 0;
+    if (start.particles.nFluid == 0) throw CaseError(fmt::format("{}: the case has no fluid particles", startName));
+    for (std::size_t w = start.particles.nFluid; w < start.particles.size(); ++w)
+        if (start.particles.body[w] < 0 || start.particles.body[w] >= static_cast<int>(setup.physics.walls.size()))
+            throw CaseError(fmt::format("{}/particles.vtp: wall particle {} belongs to body {}, but "
+                                        "constant/physicalProperties lists {} wall(s)",
+                                        startName, start.particles.id[w], start.particles.body[w], setup.physics.walls.size()));
+
+    const double support = setup.schemes.hOverDx * setup.dx * 2.0;
+    const Box<D> grid = start.grid ? *start.grid : defaultGrid(setup.physics, start.particles, support);
+    const std::size_t nFluid = start.particles.nFluid, nWall = start.particles.nWall();
+    Simulation<D> sim(setup, std::move(start.particles), grid, start.info.time, start.info.step);
+    RunTime runTime(caseDir, control, sim.time(), sim.step());
+
+    fmt::print(log, "Case       : {}\nStart time : {} (directory {})\nThreads    : {}\n", fs::absolute(caseDir).string(),
+               sim.time(), startName, threads);
+    fmt::print(log, "Particles  : {} fluid, {} wall, {}-D, dx = {} m\nScheme     : {}\n", nFluid, nWall, D, setup.dx,
+               schemeLine(setup.schemes, sim.kernel().h()));
+    fmt::print(log, "Fluid      : {}: rho0 = {} kg/m3, c0 = {} m/s, {} EOS\nEffects    :{}\n", setup.physics.fluidName,
+               setup.physics.rho0, sim.eos().c0(), setup.physics.eos == EosType::linear ? "linear" : "Tait",
+               sim.effects().empty() ? " none" : "");
+    for (const auto& e : sim.effects()) fmt::print(log, "  {:<28} {}\n", e->name(), e->parameters());
+    fmt::print(log, "\nStarting time loop\n");
+    log.flush();
+
+    auto write = [&] {
+        TimeState<D> out{{sim.time(), sim.step(), sim.lastAdvectionStep(), setup.dx}, sim.particles(), sim.grid()};
+        const std::string name = timeName(sim.time(), runTime.control().writePrecision);
+        writeTimeDirectory(caseDir, name, out);
+        writeSeries(caseDir);
+        fmt::print(log, "Writing time {} (step {})\n", name, sim.step());
+        const int keep = runTime.control().purgeWrite;
+        if (keep > 0) {
+            auto times = listTimes(caseDir);
+            std::erase_if(times, [&](const auto& t) { return t.second == startName; });
+            for (std::size_t k = 0; k + keep < times.size(); ++k) fs::remove_all(caseDir / times[k].second);
+            writeSeries(caseDir);
+        }
+    };
+
+    using clock = std::chrono::steady_clock;
+    const auto wallStart = clock::now();
+    auto lastLog = wallStart;
+    const double t0 = sim.time();
+    const long acoustic0 = sim.statistics().acousticSteps;
+    int status = 0;
+    while (!runTime.finished(sim.time())) {
+        sim.advance(runTime.nextStop());
+        if (!sim.statistics().finite) {
+            fmt::print(log, "error: the solution became non-finite (NaN or Inf) at time {} (step {}); the last "
+                            "written time directory is intact\n", sim.time(), sim.step());
+            return 1;
+        }
+        const bool stopNow = stopSignal.load() != 0;
+        if (const auto message = runTime.reread(sim.time()); !message.empty()) fmt::print(log, "{}\n", message);
+        const StopAt stopAt = runTime.control().stopAt;
+        if (runTime.writeTime(sim.time(), sim.step()) || runTime.finished(sim.time()) || stopNow ||
+            stopAt == StopAt::writeNow)
+            write();
+        const auto now = clock::now();
+        const double wall = std::chrono::duration<double>(now - wallStart).count();
+        if (std::chrono::duration<double>(now - lastLog).count() >= runTime.control().logInterval) {
+            lastLog = now;
+            const double done = (sim.time() - t0) / (runTime.control().endTime - t0);
+            const double rate = static_cast<double>(nFluid) * static_cast<double>(sim.statistics().acousticSteps - acoustic0) / wall;
+            fmt::print(log, "Time = {:.6g}  dt = {:.3g}  {:5.1f}%  {:.3g} particle-steps/s  remaining {}\n", sim.time(),
+                       sim.lastAdvectionStep(), 100.0 * done, rate, duration(wall * (1.0 - done) / std::max(done, 1e-12)));
+            log.flush();
+        }
+        if (stopNow) {
+            fmt::print(log, "Stopped by signal {} at time {}\n", stopSignal.load(), sim.time());
+            return 128 + stopSignal.load();
+        }
+        if (stopAt != StopAt::endTime) {
+            fmt::print(log, "Stopped: stopAt {} in system/controlDict\n", stopAt == StopAt::writeNow ? "writeNow" : "noWriteNow");
+            break;
+        }
+    }
+    const double wall = std::chrono::duration<double>(clock::now() - wallStart).count();
+    const long steps = sim.statistics().acousticSteps - acoustic0;
+    fmt::print(log, "End: time {}, {} advection steps, {} acoustic steps, {} wall, {:.3g} particle-steps/s\n", sim.time(),
+               sim.step(), steps, duration(wall), static_cast<double>(nFluid) * static_cast<double>(steps) / std::max(wall, 1e-9));
+    return status;
+}
+
+} // namespace
+
+void requestStop(int signal) { stopSignal.store(signal); }
+
+int runCase(const fs::path& caseDir, const RunOptions& options, std::ostream& log) {
+    const ControlDict control = ControlDict::read(caseDir);
+    CaseSetup setup;
+    setup.physics = PhysicalProperties::read(caseDir);
+    setup.schemes = SphSchemes::read(caseDir);
+    const std::string startName = startDirectory(caseDir, control);
+    const int threads = options.threads > 0 ? options.threads : tbb::info::default_concurrency();
+    tbb::global_control limit(tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(threads));
+    fmt::print(log, "Sluice {} - Riemann SPH solver\nBuild      : {}\n", SLUICE_VERSION, SLUICE_BUILD);
+    return setup.physics.dimension == 2 ? run<2>(caseDir, control, setup, startName, threads, log)
+                                        : run<3>(caseDir, control, setup, startName, threads, log);
+}
+
+} // namespace sluice

@@ -1,0 +1,37 @@
+// sluice: runs the case in the current directory (or -case DIR) from its start time to endTime.
+#include "app/RunCase.hpp"
+#include "case/Arguments.hpp"
+#include "case/CaseError.hpp"
+#include "effects/Effect.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <csignal>
+#include <iostream>
+
+int main(int argc, char** argv) {
+    sluice::Arguments args("sluice", "Runs an SPH case directory (system/, constant/, time directories) to endTime.",
+                           {{"case", "DIR", "case directory (default: the current directory)"},
+                            {"threads", "N", "number of threads (default: all cores)"},
+                            {"listEffects", "", "list every effect that exists, and what enables it, then exit"}});
+    try {
+        if (!args.parse(argc, argv)) return 0;
+        if (args.has("listEffects")) {
+            auto types = sluice::EffectRegistry::types();
+            std::sort(types.begin(), types.end(), [](const auto& a, const auto& b) { return a.name < b.name; });
+            for (const auto& t : types) fmt::print("{:<28} {}\n", t.name, t.description);
+            return 0;
+        }
+        std::signal(SIGINT, sluice::requestStop);
+        std::signal(SIGTERM, sluice::requestStop);
+        return sluice::runCase(args.get("case", "."), {args.getInt("threads", 0)}, std::cout);
+    } catch (const sluice::CaseError& e) {
+        fmt::print(stderr, "error: {}\n", e.what());
+    } catch (const std::invalid_argument& e) {
+        fmt::print(stderr, "error: {}\n", e.what());
+    } catch (const std::exception& e) {
+        fmt::print(stderr, "error: {}\n", e.what());
+    }
+    return 1;
+}

@@ -1,0 +1,151 @@
+#include "case/CaseFiles.hpp"
+
+#include <fmt/format.h>
+
+namespace sluice {
+
+namespace fs = std::filesystem;
+
+int PhysicalProperties::wallIndex(const std::string& name) const {
+    for (std::size_t k = 0; k < walls.size(); ++k)
+        if (walls[k].name == name) return static_cast<int>(k);
+    return -1;
+}
+
+PhysicalProperties PhysicalProperties::read(const fs::path& caseDir) {
+    const Dict d = Dict::read(caseDir / "constant/physicalProperties", "constant/physicalProperties");
+    d.allowOnly({"dimension", "gravity", "fluids", "walls", "periodic", "domain", "effects"});
+    PhysicalProperties pp;
+    pp.dimension = d.get<int>("dimension");
+    if (pp.dimension != 2 && pp.dimension != 3) d.fail("dimension", fmt::format("must be 2 or 3, got {}", pp.dimension));
+    const auto n = static_cast<std::size_t>(pp.dimension);
+    if (d.has("gravity")) {
+        const auto g = d.numbers("gravity", n);
+        std::copy(g.begin(), g.end(), pp.gravity.begin());
+    }
+
+    const Dict fluids = d.sub("fluids");
+    const auto names = fluids.keys();
+    if (names.size() != 1) fluids.failHere(fmt::format("exactly one fluid is supported, found {}", names.size()));
+    pp.fluidName = names.front();
+    const Dict fluid = fluids.sub(pp.fluidName);
+    fluid.allowOnly({"rho0", "nu", "eos", "Umax"});
+    pp.rho0 = fluid.positive("rho0");
+    pp.nu = fluid.getOr<double>("nu", 0.0);
+    if (pp.nu < 0) fluid.fail("nu", fmt::format("must not be negative, got {}", pp.nu));
+    if (fluid.has("Umax")) pp.Umax = fluid.positive("Umax");
+    const Dict eos = fluid.sub("eos");
+    eos.allowOnly({"type", "c0"});
+    pp.eos = eos.choice("type", {"linear", "tait"}) == "linear" ? EosType::linear : EosType::tait;
+    if (eos.has("c0")) pp.c0 = eos.positive("c0");
+    if (!pp.c0 && !pp.Umax) eos.failHere("give 'c0', or 'Umax' in the fluid so that c0 = 10 Umax");
+
+    const Dict walls = d.subOrEmpty("walls");
+    for (const auto& name : walls.keys()) {
+        const Dict w = walls.sub(name);
+        w.allowOnly({"noSlip"});
+        pp.walls.push_back({name, w.getOr<bool>("noSlip", true)});
+    }
+
+    if (d.has("domain")) {
+        const Dict dom = d.sub("domain");
+        dom.allowOnly({"min", "max"});
+        const auto lo = dom.numbers("min", n), hi = dom.numbers("max", n);
+        std::array<double, 3> a{}, b{};
+        for (std::size_t k = 0; k < n; ++k) {
+            a[k] = lo[k];
+            b[k] = hi[k];
+            if (!(hi[k] > lo[k])) dom.fail("max", fmt::format("must exceed min on every axis (axis {})", "xyz"[k]));
+        }
+        pp.domainMin = a;
+        pp.domainMax = b;
+    }
+    if (d.has("periodic")) {
+        const auto axes = d.names("periodic");
+        for (const auto& axis : axes) {
+            const auto k = axis == "x" ? 0u : axis == "y" ? 1u : axis == "z" ? 2u : 3u;
+            if (k >= n) d.fail("periodic", fmt::format("unknown axis '{}'; valid axes: {}", axis,
+                                                       n == 2 ? "x, y" : "x, y, z"));
+            pp.periodic[k] = true;
+        }
+        if (!pp.domainMin) d.fail("periodic", "periodic axes need 'domain: { min: [...], max: [...] }'");
+    }
+    if (d.has("effects")) pp.effects = d.names("effects");
+    return pp;
+}
+
+SphSchemes SphSchemes::read(const fs::path& caseDir) {
+    const Dict d = Dict::read(caseDir / "system/sphSchemes", "system/sphSchemes");
+    d.allowOnly({"interaction", "kernel", "densityFilter", "freeSurfaceReinitialisation", "timeStepping",
+                 "pairGeometry", "sortEvery"});
+    SphSchemes s;
+    const Dict in = d.sub("interaction");
+    s.scheme = in.choice("scheme", {"riemann", "weighted"}) == "riemann" ? SchemeType::riemann : SchemeType::weighted;
+    if (s.scheme == SchemeType::riemann) {
+        in.allowOnly({"scheme", "limiter", "eta"});
+        s.limiter = in.choiceOr("limiter", {"lowDissipation", "none"}, "lowDissipation") == "lowDissipation";
+        s.eta = in.positiveOr("eta", 3.0);
+    } else {
+        in.allowOnly({"scheme", "alpha"});
+        s.alpha = in.getOr<double>("alpha", 0.02);
+        if (s.alpha < 0) in.fail("alpha", fmt::format("must not be negative, got {}", s.alpha));
+    }
+    const Dict k = d.subOrEmpty("kernel");
+    k.allowOnly({"type", "hOverDx"});
+    s.kernel = k.choiceOr("type", {"wendlandC2", "cubicSpline"}, "wendlandC2") == "wendlandC2"
+                   ? KernelType::wendlandC2 : KernelType::cubicSpline;
+    s.hOverDx = k.positiveOr("hOverDx", 1.3);
+
+    const Dict f = d.subOrEmpty("densityFilter");
+    f.allowOnly({"type", "every"});
+    const auto filter = f.choiceOr("type", {"none", "instant", "incremental"}, "none");
+    s.filter = filter == "instant" ? FilterType::instant : filter == "incremental" ? FilterType::incremental
+                                                                                   : FilterType::none;
+    s.filterEvery = f.getOr<int>("every", 20);
+    if (s.filterEvery < 1) f.fail("every", fmt::format("must be a positive number of steps, got {}", s.filterEvery));
+    s.freeSurfaceReinitialisation = d.getOr<bool>("freeSurfaceReinitialisation", false);
+
+    const Dict t = d.subOrEmpty("timeStepping");
+    t.allowOnly({"scheme", "advectionCFL", "acousticCFL"});
+    s.dualCriteria = t.choiceOr("scheme", {"dualCriteria", "singleCriterion"}, "dualCriteria") == "dualCriteria";
+    s.advectionCFL = t.positiveOr("advectionCFL", 0.25);
+    s.acousticCFL = t.positiveOr("acousticCFL", 0.6);
+    if (s.acousticCFL > 1.0) t.fail("acousticCFL", fmt::format("{} is above the stability limit 1", s.acousticCFL));
+    s.geometry = d.choiceOr("pairGeometry", {"frozen", "updated"}, "frozen") == "frozen" ? PairGeometry::frozen
+                                                                                           : PairGeometry::updated;
+    s.sortEvery = d.getOr<int>("sortEvery", 50);
+    if (s.sortEvery < 1) d.fail("sortEvery", fmt::format("must be a positive number of steps, got {}", s.sortEvery));
+    return s;
+}
+
+ControlDict ControlDict::read(const fs::path& caseDir) {
+    const Dict d = Dict::read(caseDir / "system/controlDict", "system/controlDict");
+    d.allowOnly({"application", "startFrom", "startTime", "stopAt", "endTime", "deltaT", "writeControl",
+                 "writeInterval", "purgeWrite", "writeFormat", "writePrecision", "runTimeModifiable", "logInterval"});
+    ControlDict c;
+    c.startFrom = d.choiceOr("startFrom", {"startTime", "latestTime"}, "latestTime") == "startTime"
+                      ? StartFrom::startTime : StartFrom::latestTime;
+    c.startTime = d.getOr<double>("startTime", 0.0);
+    const auto stop = d.choiceOr("stopAt", {"endTime", "writeNow", "noWriteNow"}, "endTime");
+    c.stopAt = stop == "endTime" ? StopAt::endTime : stop == "writeNow" ? StopAt::writeNow : StopAt::noWriteNow;
+    c.endTime = d.get<double>("endTime");
+    if (!(c.endTime > c.startTime))
+        d.fail("endTime", fmt::format("endTime {} must be after startTime {}", c.endTime, c.startTime));
+    if (d.has("deltaT") && d.get<std::string>("deltaT") != "auto") c.deltaT = d.positive("deltaT");
+    const auto wc = d.choiceOr("writeControl", {"adjustableRunTime", "runTime", "timeStep", "clockTime"},
+                               "adjustableRunTime");
+    c.writeControl = wc == "timeStep" ? WriteControl::timeStep : wc == "clockTime" ? WriteControl::clockTime
+                                                                                   : WriteControl::adjustableRunTime;
+    c.writeInterval = d.positive("writeInterval");
+    c.purgeWrite = d.getOr<int>("purgeWrite", 0);
+    if (c.purgeWrite < 0) d.fail("purgeWrite", fmt::format("must not be negative, got {}", c.purgeWrite));
+    if (d.has("writeFormat")) d.choice("writeFormat", {"binary"});
+    c.writePrecision = d.getOr<int>("writePrecision", 6);
+    if (c.writePrecision < 1 || c.writePrecision > 17)
+        d.fail("writePrecision", fmt::format("must be between 1 and 17, got {}", c.writePrecision));
+    c.runTimeModifiable = d.getOr<bool>("runTimeModifiable", true);
+    c.logInterval = d.positiveOr("logInterval", 5.0);
+    return c;
+}
+
+} // namespace sluice

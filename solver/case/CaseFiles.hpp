@@ -1,0 +1,81 @@
+#pragma once
+// The dictionaries of a case directory, read and checked before any work starts.
+#include "case/Dict.hpp"
+#include "eos/EquationOfState.hpp"
+#include "kernels/Kernel.hpp"
+
+#include <array>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace sluice {
+
+// constant/physicalProperties
+struct PhysicalProperties {
+    int dimension = 2;
+    std::array<double, 3> gravity{0, 0, 0};
+    std::string fluidName;
+    double rho0 = 1000;
+    double nu = 0;                      // kinematic viscosity; > 0 implies laminar viscosity
+    EosType eos = EosType::linear;
+    std::optional<double> c0;           // absent: 10 U_max
+    std::optional<double> Umax;         // the expected maximum speed (needed when c0 is absent)
+    struct Wall { std::string name; bool noSlip = true; };
+    std::vector<Wall> walls;
+    std::array<bool, 3> periodic{false, false, false};
+    std::optional<std::array<double, 3>> domainMin, domainMax;
+    std::vector<std::string> effects;   // extra effects named explicitly
+
+    double soundSpeed() const { return c0 ? *c0 : 10.0 * *Umax; }
+    double referenceSpeed() const { return Umax ? *Umax : soundSpeed() / 10.0; }
+    int wallIndex(const std::string& name) const;   // -1 when there is no such wall
+    static PhysicalProperties read(const std::filesystem::path& caseDir);
+};
+
+// system/sphSchemes
+enum class SchemeType { riemann, weighted };
+enum class FilterType { none, instant, incremental };
+enum class PairGeometry { frozen, updated };
+
+struct SphSchemes {
+    SchemeType scheme = SchemeType::riemann;
+    bool limiter = true;                // riemann: low-dissipation limiter (false: plain acoustic solver)
+    double eta = 3.0;
+    double alpha = 0.02;                // weighted: artificial viscosity
+    KernelType kernel = KernelType::wendlandC2;
+    double hOverDx = 1.3;
+    FilterType filter = FilterType::none;
+    int filterEvery = 20;
+    bool freeSurfaceReinitialisation = false;
+    double advectionCFL = 0.25, acousticCFL = 0.6;
+    bool dualCriteria = true;           // false: one acoustic step per advection step
+    PairGeometry geometry = PairGeometry::frozen;
+    int sortEvery = 50;                 // advection steps between reorderings by cell
+
+    static SphSchemes read(const std::filesystem::path& caseDir);
+};
+
+// system/controlDict
+enum class StartFrom { startTime, latestTime };
+enum class StopAt { endTime, writeNow, noWriteNow };
+enum class WriteControl { adjustableRunTime, timeStep, clockTime };
+
+struct ControlDict {
+    StartFrom startFrom = StartFrom::latestTime;
+    double startTime = 0;
+    StopAt stopAt = StopAt::endTime;
+    double endTime = 0;
+    std::optional<double> deltaT;       // absent ("auto"): the dual-criteria step
+    WriteControl writeControl = WriteControl::adjustableRunTime;
+    double writeInterval = 0;
+    int purgeWrite = 0;
+    int writePrecision = 6;
+    bool runTimeModifiable = true;
+    double logInterval = 5.0;           // wall-clock seconds between progress lines
+
+    static ControlDict read(const std::filesystem::path& caseDir);
+};
+
+} // namespace sluice

@@ -1,0 +1,164 @@
+#include "case/Dict.hpp"
+
+#include <fmt/format.h>
+
+#include <fstream>
+#include <sstream>
+
+namespace sluice {
+
+namespace {
+
+std::string joined(std::initializer_list<const char*> items) {
+    std::string out;
+    for (const char* s : items) out += (out.empty() ? "" : ", ") + std::string(s);
+    return out;
+}
+
+} // namespace
+
+Dict Dict::parse(const std::string& text, const std::string& shownName) {
+    YAML::Node root;
+    try {
+        root = YAML::Load(text);
+    } catch (const YAML::ParserException& e) {
+        throw CaseError(fmt::format("{}:{}: malformed YAML: {}", shownName, e.mark.line + 1, e.msg));
+    }
+    if (root.IsNull()) root = YAML::Node(YAML::NodeType::Map);
+    if (!root.IsMap()) throw CaseError(fmt::format("{}:{}: expected a dictionary of 'key: value' lines",
+                                                   shownName, root.Mark().line + 1));
+    return Dict(root, shownName, "");
+}
+
+Dict Dict::read(const std::filesystem::path& file, const std::string& shownName) {
+    std::ifstream in(file);
+    if (!in) throw CaseError(fmt::format("{}: cannot read the file", shownName));
+    std::stringstream text;
+    text << in.rdbuf();
+    return parse(text.str(), shownName);
+}
+
+bool Dict::has(const std::string& key) const {
+    return node_.IsMap() && node_[key] && !node_[key].IsNull();
+}
+
+YAML::Node Dict::value(const std::string& key) const {
+    if (!has(key)) failHere(fmt::format("missing key '{}'", keyPath(key)));
+    return node_[key];
+}
+
+std::size_t Dict::lineOf(const std::string& key) const {
+    if (node_.IsMap())
+        for (const auto& kv : node_)
+            if (kv.first.Scalar() == key) return kv.first.Mark().line + 1;
+    return node_.Mark().line + 1;
+}
+
+std::string Dict::where(const std::string& key) const {
+    return fmt::format("{}:{}: key '{}'", file_, lineOf(key), keyPath(key));
+}
+
+void Dict::fail(const std::string& key, const std::string& message) const {
+    throw CaseError(fmt::format("{}: {}", where(key), message));
+}
+
+void Dict::failHere(const std::string& message) const {
+    const int line = node_.Mark().line >= 0 ? node_.Mark().line + 1 : 1;
+    const std::string inside = path_.empty() ? "" : fmt::format(" in '{}'", path_);
+    throw CaseError(fmt::format("{}:{}: {}{}", file_, line, message, inside));
+}
+
+Dict Dict::sub(const std::string& key) const {
+    YAML::Node n = value(key);
+    if (!n.IsMap()) fail(key, "expected a dictionary ('{ key: value, ... }')");
+    return Dict(n, file_, keyPath(key));
+}
+
+Dict Dict::subOrEmpty(const std::string& key) const {
+    if (!has(key)) return Dict(YAML::Node(YAML::NodeType::Map), file_, keyPath(key));
+    return sub(key);
+}
+
+std::vector<std::string> Dict::keys() const {
+    std::vector<std::string> out;
+    if (node_.IsMap())
+        for (const auto& kv : node_) out.push_back(kv.first.Scalar());
+    return out;
+}
+
+template <class T> T Dict::get(const std::string& key) const {
+    YAML::Node n = value(key);
+    try {
+        if constexpr (std::is_same_v<T, bool>) {
+            if (!n.IsScalar()) throw YAML::Exception(n.Mark(), "");
+        }
+        return n.as<T>();
+    } catch (const YAML::Exception&) {
+        const char* expected = std::is_same_v<T, bool>          ? "true or false"
+                               : std::is_floating_point_v<T>    ? "a number"
+                               : std::is_integral_v<T>          ? "an integer"
+                                                                : "a string";
+        fail(key, fmt::format("expected {}, got '{}'", expected, n.IsScalar() ? n.Scalar() : "a list or dictionary"));
+    }
+}
+template double Dict::get<double>(const std::string&) const;
+template int Dict::get<int>(const std::string&) const;
+template long Dict::get<long>(const std::string&) const;
+template bool Dict::get<bool>(const std::string&) const;
+template std::string Dict::get<std::string>(const std::string&) const;
+
+double Dict::positive(const std::string& key) const {
+    const double v = get<double>(key);
+    if (!(v > 0)) fail(key, fmt::format("must be positive, got {}", v));
+    return v;
+}
+
+double Dict::positiveOr(const std::string& key, double fallback) const {
+    return has(key) ? positive(key) : fallback;
+}
+
+std::vector<double> Dict::numbers(const std::string& key, std::size_t count) const {
+    YAML::Node n = value(key);
+    std::vector<double> out;
+    try {
+        if (!n.IsSequence()) throw YAML::Exception(n.Mark(), "");
+        for (const auto& x : n) out.push_back(x.as<double>());
+    } catch (const YAML::Exception&) {
+        fail(key, fmt::format("expected a list of {} numbers, as [{}]", count, count == 2 ? "0, 1" : "0, 1, 2"));
+    }
+    if (out.size() != count) fail(key, fmt::format("expected {} numbers, got {}", count, out.size()));
+    return out;
+}
+
+std::vector<std::string> Dict::names(const std::string& key) const {
+    YAML::Node n = value(key);
+    std::vector<std::string> out;
+    if (!n.IsSequence()) fail(key, "expected a list of names, as [a, b]");
+    for (const auto& x : n) {
+        if (!x.IsScalar()) fail(key, "expected a list of names, as [a, b]");
+        out.push_back(x.Scalar());
+    }
+    return out;
+}
+
+std::string Dict::choice(const std::string& key, std::initializer_list<const char*> choices) const {
+    const auto v = get<std::string>(key);
+    for (const char* c : choices)
+        if (v == c) return v;
+    fail(key, fmt::format("unknown type '{}'; valid types: {}", v, joined(choices)));
+}
+
+std::string Dict::choiceOr(const std::string& key, std::initializer_list<const char*> choices,
+                           const std::string& fallback) const {
+    return has(key) ? choice(key, choices) : fallback;
+}
+
+void Dict::allowOnly(std::initializer_list<const char*> validKeys) const {
+    for (const auto& k : keys()) {
+        bool ok = false;
+        for (const char* v : validKeys) ok = ok || k == v;
+        if (!ok) fail(k, fmt::format("unknown key; valid keys: {}", joined(validKeys)));
+    }
+}
+
+} // namespace sluice

@@ -1,0 +1,164 @@
+#include "core/Simulation.hpp"
+
+#include "interaction/PairPasses.hpp"
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+#include <tbb/parallel_reduce.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace sluice {
+
+namespace {
+
+template <class F> void forEach(std::size_t n, F&& f) {
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n), [&](const auto& r) {
+        for (std::size_t i = r.begin(); i != r.end(); ++i) f(i);
+    });
+}
+
+// max over i of f(i), together with whether every value was finite (NaN compares false, so it is caught here).
+template <class F> std::pair<double, bool> maxOf(std::size_t n, F&& f) {
+    return tbb::parallel_reduce(
+        tbb::blocked_range<std::size_t>(0, n), std::pair<double, bool>{0.0, true},
+        [&](const auto& r, std::pair<double, bool> acc) {
+            for (std::size_t i = r.begin(); i != r.end(); ++i) {
+                const double v = f(i);
+                if (!std::isfinite(v)) acc.second = false;
+                else acc.first = std::max(acc.first, v);
+            }
+            return acc;
+        },
+        [](auto a, auto b) { return std::pair<double, bool>{std::max(a.first, b.first), a.second && b.second}; });
+}
+
+} // namespace
+
+template <int D>
+Simulation<D>::Simulation(const CaseSetup& setup, Particles<D> particles, const Box<D>& grid, double time, long step) :
+    setup_(setup), particles_(std::move(particles)), grid_(grid),
+    kernel_(setup.schemes.kernel, D, setup.schemes.hOverDx * setup.dx),
+    eos_(setup.physics.eos, setup.physics.rho0, setup.physics.soundSpeed()),
+    // Frozen geometry is exact for the whole advection step; updated geometry needs a skin that the particles
+    // cannot cross within a step (dual criteria: |v| dt_ad <= 0.25 h, checked after every sub-step).
+    neighbours_(grid, kernel_.support() + (setup.schemes.geometry == PairGeometry::updated ? 0.5 * kernel_.h() : 0.0)),
+    effects_(EffectRegistry::build<D>(setup)), time_(time), step_(step) {
+    skin_ = neighbours_.cutoff() - kernel_.support();
+    accPrior_.assign(particles_.nFluid, Vec<D>::Zero());
+    posGeometry_.reserve(particles_.size());
+    scratch_.reserve(particles_.nFluid);
+    updatePressure();
+    const auto [vmax, finite] = maxOf(particles_.nFluid, [&](std::size_t i) { return particles_.vel[i].norm(); });
+    stats_.maxSpeed = vmax;
+    stats_.finite = finite;
+}
+
+template <int D> void Simulation<D>::updatePressure() {
+    forEach(particles_.nFluid, [&](std::size_t i) { particles_.p[i] = eos_.pressure(particles_.rho[i]); });
+}
+
+template <int D> double Simulation<D>::advectionStepSize() const {
+    const double h = kernel_.h();
+    double dt = setup_.schemes.advectionCFL * h / std::max(stats_.maxSpeed, setup_.physics.referenceSpeed());
+    for (const auto& e : effects_) dt = std::min(dt, e->maxAdvectionStep(*this));
+    if (!setup_.schemes.dualCriteria) dt = std::min(dt, acousticStepSize());
+    return dt;
+}
+
+template <int D> double Simulation<D>::acousticStepSize() const {
+    return setup_.schemes.acousticCFL * kernel_.h() / (eos_.c0() + stats_.maxSpeed);
+}
+
+template <int D> void Simulation<D>::refreshNeighbours() {
+    auto& P = particles_;
+    for (int k = 0; k < D; ++k)
+        if (grid_.periodic[k]) {
+            const double lo = grid_.lo[k], L = grid_.hi[k] - grid_.lo[k];
+            forEach(P.nFluid, [&](std::size_t i) { P.pos[i][k] = lo + std::fmod(std::fmod(P.pos[i][k] - lo, L) + L, L); });
+        }
+    if (step_ % setup_.schemes.sortEvery == 0) neighbours_.sortByCell(P);
+    neighbours_.build(P.pos, P.nFluid);
+    posGeometry_.assign(P.pos.begin(), P.pos.end());
+}
+
+template <int D> void Simulation<D>::advance(double tStop) {
+    const double dtAd = std::min(advectionStepSize(), tStop - time_);
+    refreshNeighbours();
+    for (auto& e : effects_) e->correctDensity(*this);
+    forEach(particles_.nFluid, [&](std::size_t i) { accPrior_[i].setZero(); });
+    for (auto& e : effects_) e->addPriorAcceleration(*this);
+
+    const double tEnd = time_ + dtAd;
+    double t = time_;
+    while (t < tEnd) {
+        double dt = acousticStepSize();
+        if (t + dt >= tEnd) dt = tEnd - t;
+        acousticStep(dt);
+        t = t + dt >= tEnd ? tEnd : t + dt;
+        if (!stats_.finite) break;
+    }
+    time_ = tEnd;
+    lastDt_ = dtAd;
+    ++step_;
+}
+
+template <int D> void Simulation<D>::acousticStep(double dt) {
+    bool periodic = false;
+    for (int k = 0; k < D; ++k) periodic = periodic || grid_.periodic[k];
+    if (periodic) acousticStepImpl<true>(dt);
+    else acousticStepImpl<false>(dt);
+}
+
+template <int D> template <bool Periodic> void Simulation<D>::acousticStepImpl(double dt) {
+    auto& P = particles_;
+    const std::size_t n = P.nFluid;
+    const bool frozen = setup_.schemes.geometry == PairGeometry::frozen;
+    const PairInputs<D> in{P, frozen ? posGeometry_.data() : P.pos.data(), accPrior_, neighbours_, kernel_, eos_};
+
+    forEach(n, [&](std::size_t i) {
+        P.rho[i] += 0.5 * dt * P.drho[i];
+        P.p[i] = eos_.pressure(P.rho[i]);
+        P.pos[i] += 0.5 * dt * P.vel[i];
+    });
+    auto passes = [&](const auto& scheme) {
+        forEach(n, [&](std::size_t i) { P.acc[i] = momentum<D, std::decay_t<decltype(scheme)>, Periodic>(in, scheme, i); });
+        forEach(n, [&](std::size_t i) {
+            P.vel[i] += dt * P.acc[i];
+            P.pos[i] += 0.5 * dt * P.vel[i];
+        });
+        forEach(n, [&](std::size_t i) { P.drho[i] = continuity<D, std::decay_t<decltype(scheme)>, Periodic>(in, scheme, i); });
+    };
+    if (setup_.schemes.scheme == SchemeType::riemann)
+        passes(RiemannScheme{{setup_.schemes.eta, setup_.schemes.limiter}});
+    else
+        passes(WeightedScheme{setup_.schemes.alpha, kernel_.h()});
+
+    const auto [vmax, finite] = maxOf(n, [&](std::size_t i) {
+        P.rho[i] += 0.5 * dt * P.drho[i];
+        return std::isfinite(P.rho[i]) ? P.vel[i].norm() : P.rho[i];
+    });
+    stats_.maxSpeed = vmax;
+    stats_.finite = finite;
+    ++stats_.acousticSteps;
+
+    if (!frozen) {
+        const auto [moved, ok] = maxOf(n, [&](std::size_t i) { return (P.pos[i] - posGeometry_[i]).norm(); });
+        if (ok && moved > 0.5 * skin_) {
+            neighbours_.build(P.pos, P.nFluid);
+            posGeometry_.assign(P.pos.begin(), P.pos.end());
+        }
+    }
+}
+
+template <int D> std::size_t Simulation<D>::memoryBytes() const {
+    const std::size_t perParticle = 3 * sizeof(Vec<D>) + 4 * sizeof(double) + 8 + 4;
+    return particles_.size() * perParticle + neighbours_.memoryBytes() +
+           (accPrior_.capacity() + posGeometry_.capacity()) * sizeof(Vec<D>) + scratch_.capacity() * sizeof(double);
+}
+
+template class Simulation<2>;
+template class Simulation<3>;
+
+} // namespace sluice

@@ -1,0 +1,73 @@
+#pragma once
+// The state of a running simulation and its time integration: dual-criteria time stepping (Zhang, Rezavand &
+// Hu 2020) with position-Verlet acoustic sub-steps. Everything beyond the pressure/continuity pair interaction
+// is an Effect, built only when the case calls for it.
+#include "case/CaseFiles.hpp"
+#include "core/Particles.hpp"
+#include "effects/Effect.hpp"
+#include "eos/EquationOfState.hpp"
+#include "kernels/Kernel.hpp"
+#include "neighbours/NeighbourSearch.hpp"
+
+#include <memory>
+#include <vector>
+
+namespace sluice {
+
+struct StepStatistics {
+    long acousticSteps = 0;    // since construction
+    double maxSpeed = 0;
+    bool finite = true;
+};
+
+template <int D> class Simulation {
+public:
+    Simulation(const CaseSetup& setup, Particles<D> particles, const Box<D>& grid, double time, long step);
+
+    // One advection step, ending no later than `tStop`.
+    void advance(double tStop);
+
+    double time() const { return time_; }
+    long step() const { return step_; }
+    double lastAdvectionStep() const { return lastDt_; }
+    const StepStatistics& statistics() const { return stats_; }
+    const Particles<D>& particles() const { return particles_; }
+    const Box<D>& grid() const { return grid_; }
+    const std::vector<std::unique_ptr<Effect<D>>>& effects() const { return effects_; }
+    std::size_t memoryBytes() const;
+
+    // What effects and passes use.
+    Particles<D>& mutableParticles() { return particles_; }
+    const NeighbourSearch<D>& neighbours() const { return neighbours_; }
+    const Kernel& kernel() const { return kernel_; }
+    const EquationOfState& eos() const { return eos_; }
+    const CaseSetup& setup() const { return setup_; }
+    std::vector<Vec<D>>& priorAcceleration() { return accPrior_; }
+    std::vector<double>& scratch() { return scratch_; }
+    void updatePressure();
+
+private:
+    double advectionStepSize() const;
+    double acousticStepSize() const;
+    void acousticStep(double dt);
+    template <bool Periodic> void acousticStepImpl(double dt);
+    void refreshNeighbours();
+
+    CaseSetup setup_;
+    Particles<D> particles_;
+    Box<D> grid_;
+    Kernel kernel_;
+    EquationOfState eos_;
+    NeighbourSearch<D> neighbours_;
+    std::vector<std::unique_ptr<Effect<D>>> effects_;
+    std::vector<Vec<D>> accPrior_;       // acceleration without pressure (gravity, viscosity), per advection step
+    std::vector<Vec<D>> posGeometry_;    // positions the pair geometry is taken from (frozen mode) / built at
+    std::vector<double> scratch_;
+    double time_;
+    long step_;
+    double lastDt_ = 0;
+    double skin_ = 0;
+    StepStatistics stats_;
+};
+
+} // namespace sluice

@@ -1,0 +1,69 @@
+// Density filtering every N advection steps, as nanoFluidX's RM_freq_rho_reinit, over the fluid neighbours:
+//   instant     (0th-order Shepard)  rho_i = sum_j m_j W_ij / sum_j V_j W_ij
+//   incremental                      rho_i = sum_j m_j W_ij / min(1, sum_j (m_j / rho*_j) W_ij)
+// with rho* the continuity density before the filter and j running over i itself too. Walls are left out: they
+// carry no evolved density, and the normalisation makes a wall-side deficit harmless.
+#include "core/Simulation.hpp"
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
+#include <fmt/format.h>
+
+namespace sluice {
+
+// The two sums of the filters for fluid particle i: {sum m_j W_ij, sum V_j W_ij}.
+template <int D> std::pair<double, double> shepardSums(const Simulation<D>& sim, std::size_t i) {
+    const auto& P = sim.particles();
+    const auto& ns = sim.neighbours();
+    const auto& W = sim.kernel();
+    const double w0 = W.W(0.0);
+    double mass = P.mass[i] * w0, volume = P.mass[i] / P.rho[i] * w0;
+    for (std::size_t k = ns.rowBegin(i); k < ns.wallBegin(i); ++k) {
+        const std::uint32_t j = ns.neighbours()[k];
+        const double w = W.W(ns.box().separation(P.pos[i], P.pos[j]).norm());
+        mass += P.mass[j] * w;
+        volume += P.mass[j] / P.rho[j] * w;
+    }
+    return {mass, volume};
+}
+
+template <int D> class DensityFilter : public Effect<D> {
+public:
+    explicit DensityFilter(const CaseSetup& s) : type_(s.schemes.filter), every_(s.schemes.filterEvery) {}
+    std::string name() const override { return "densityFilter"; }
+    std::string parameters() const override {
+        return fmt::format("{} every {} steps", type_ == FilterType::instant ? "instant (Shepard)" : "incremental", every_);
+    }
+
+    void correctDensity(Simulation<D>& sim) override {
+        if (sim.step() % every_ != 0) return;
+        auto& P = sim.mutableParticles();
+        auto& filtered = sim.scratch();
+        filtered.resize(P.nFluid);
+        const bool instant = type_ == FilterType::instant;
+        tbb::parallel_for(tbb::blocked_range<std::size_t>(0, P.nFluid), [&](const auto& range) {
+            for (std::size_t i = range.begin(); i != range.end(); ++i) {
+                const auto [mass, volume] = shepardSums(sim, i);
+                filtered[i] = mass / (instant ? volume : std::min(1.0, volume));
+            }
+        });
+        std::copy(filtered.begin(), filtered.end(), P.rho.begin());
+        sim.updatePressure();
+    }
+
+private:
+    FilterType type_;
+    int every_;
+};
+
+template std::pair<double, double> shepardSums<2>(const Simulation<2>&, std::size_t);
+template std::pair<double, double> shepardSums<3>(const Simulation<3>&, std::size_t);
+
+namespace {
+const RegisterEffect<DensityFilter> registered{
+    "densityFilter", "instant (Shepard) or incremental density filter (implied by sphSchemes densityFilter)",
+    [](const CaseSetup& s) { return s.schemes.filter != FilterType::none; }};
+}
+
+} // namespace sluice

@@ -1,0 +1,59 @@
+// Laminar viscosity (Morris et al. 1997): dv_i/dt += 2 mu / rho_i sum_j V_j v_ij / (r + 0.01 h) W'(r), with
+// the mirrored wall velocity 2 v_w - v_i for no-slip walls. Computed once per advection step into the prior
+// acceleration, so its time-step limit h^2/nu enters the advection step.
+#include "core/Simulation.hpp"
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
+#include <fmt/format.h>
+
+namespace sluice {
+
+template <int D> class LaminarViscosity : public Effect<D> {
+public:
+    explicit LaminarViscosity(const CaseSetup& s) : nu_(s.physics.nu), mu_(s.physics.rho0 * s.physics.nu) {
+        for (const auto& w : s.physics.walls) noSlip_.push_back(w.noSlip);
+    }
+    std::string name() const override { return "laminarViscosity"; }
+    std::string parameters() const override { return fmt::format("nu = {} m2/s", nu_); }
+
+    double maxAdvectionStep(const Simulation<D>& sim) const override {
+        const double h = sim.kernel().h();
+        return sim.setup().schemes.advectionCFL * h * h / nu_;
+    }
+
+    void addPriorAcceleration(Simulation<D>& sim) override {
+        const auto& P = sim.particles();
+        const auto& ns = sim.neighbours();
+        const auto& W = sim.kernel();
+        const std::uint32_t* list = ns.neighbours();
+        const double eps = 0.01 * W.h();
+        auto& acc = sim.priorAcceleration();
+        tbb::parallel_for(tbb::blocked_range<std::size_t>(0, P.nFluid), [&](const auto& range) {
+            for (std::size_t i = range.begin(); i != range.end(); ++i) {
+                Vec<D> sum = Vec<D>::Zero();
+                for (std::size_t k = ns.rowBegin(i); k < ns.rowEnd(i); ++k) {
+                    const std::uint32_t j = list[k];
+                    const bool wall = k >= ns.wallBegin(i);
+                    if (wall && !noSlip_[P.body[j]]) continue;
+                    const double r = ns.box().separation(P.pos[i], P.pos[j]).norm();
+                    const Vec<D> vij = wall ? Vec<D>(2.0 * (P.vel[i] - P.vel[j])) : Vec<D>(P.vel[i] - P.vel[j]);
+                    sum += (P.mass[j] / P.rho[j] * W.dW(r) / (r + eps)) * vij;
+                }
+                acc[i] += 2.0 * mu_ / P.rho[i] * sum;
+            }
+        });
+    }
+
+private:
+    double nu_, mu_;
+    std::vector<bool> noSlip_;
+};
+
+namespace {
+const RegisterEffect<LaminarViscosity> registered{"laminarViscosity", "Morris' laminar viscosity (implied by nu > 0)",
+                                                  [](const CaseSetup& s) { return s.physics.nu > 0; }};
+}
+
+} // namespace sluice

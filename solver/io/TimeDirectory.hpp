@@ -1,0 +1,49 @@
+#pragma once
+// A written time: `<case>/<timeName>/particles.vtp` (VTK XML PolyData, appended raw binary, doubles) with the
+// particle state, and `<case>/<timeName>/time` (YAML) with the time, step index and the neighbour-grid box that
+// restart needs to continue bit-for-bit. A time directory is written as `<timeName>.tmp` and renamed, so a run
+// stopped at any moment leaves only whole time directories.
+#include "core/Particles.hpp"
+#include "neighbours/NeighbourSearch.hpp"
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace sluice {
+
+struct TimeInfo {
+    double time = 0;
+    long step = 0;             // advection steps since the start of the simulation
+    double deltaT = 0;         // last advection step (informative)
+    double spacing = 0;        // particle spacing dx the case was generated with (h = hOverDx dx)
+};
+
+// OpenFOAM-style name of a time: the shortest of up to `precision` significant digits ("0", "0.05", "1.25").
+std::string timeName(double time, int precision);
+
+template <int D> struct TimeState {
+    TimeInfo info;
+    Particles<D> particles;
+    std::optional<Box<D>> grid;    // absent in 0/ written by the generator
+};
+
+// Writes <caseDir>/<name>/ atomically. Throws std::runtime_error with the path when it cannot.
+template <int D>
+void writeTimeDirectory(const std::filesystem::path& caseDir, const std::string& name, const TimeState<D>& state);
+
+// Reads <dir>/particles.vtp and <dir>/time. Throws CaseError naming the file when it is missing or unreadable,
+// or when the particles are not `D`-dimensional (a z coordinate in a 2-D case).
+template <int D> TimeState<D> readTimeDirectory(const std::filesystem::path& dir);
+
+// The time directories of a case, sorted by time (names that parse as numbers, without .tmp).
+std::vector<std::pair<double, std::string>> listTimes(const std::filesystem::path& caseDir);
+
+// Rewrites <caseDir>/particles.pvd atomically from the time directories present.
+void writeSeries(const std::filesystem::path& caseDir);
+
+// Writes `text` to `file` atomically (temporary name, then rename).
+void writeFileAtomically(const std::filesystem::path& file, const std::string& text);
+
+} // namespace sluice

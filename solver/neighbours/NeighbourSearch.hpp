@@ -1,0 +1,67 @@
+#pragma once
+// Cell-linked list with neighbour lists in compressed rows. Each fluid particle i owns the row
+// [rowBegin[i], rowEnd[i]); its fluid neighbours come first, [rowBegin[i], wallBegin[i]), then its wall
+// neighbours, [wallBegin[i], rowEnd[i]). Periodic axes use the minimum image. `sortByCell` reorders all particle
+// arrays so that particles of one cell are neighbours in memory, which keeps the pair loops in cache.
+#include "core/Particles.hpp"
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+namespace sluice {
+
+template <int D> struct Box {
+    Vec<D> lo = Vec<D>::Zero(), hi = Vec<D>::Zero();
+    std::array<bool, D> periodic{};
+
+    Vec<D> length() const { return hi - lo; }
+    // Minimum-image separation on the periodic axes.
+    Vec<D> separation(const Vec<D>& a, const Vec<D>& b) const {
+        Vec<D> d = a - b;
+        for (int k = 0; k < D; ++k)
+            if (periodic[k]) {
+                const double L = hi[k] - lo[k];
+                d[k] -= L * std::nearbyint(d[k] / L);
+            }
+        return d;
+    }
+};
+
+template <int D> class NeighbourSearch {
+public:
+    NeighbourSearch(const Box<D>& box, double cutoff);
+
+    // Builds the neighbour lists of the fluid particles from the positions given.
+    void build(const std::vector<Vec<D>>& pos, std::size_t nFluid);
+    // Reorders the particles by cell (fluid and walls each within their own range); invalidates the lists.
+    void sortByCell(Particles<D>& particles);
+
+    std::size_t rowBegin(std::size_t i) const { return rowStart_[i]; }
+    std::size_t wallBegin(std::size_t i) const { return wallStart_[i]; }
+    std::size_t rowEnd(std::size_t i) const { return rowStart_[i + 1]; }
+    const std::uint32_t* neighbours() const { return list_.data(); }
+    std::size_t pairCount() const { return list_.size(); }
+    double cutoff() const { return cutoff_; }
+    const Box<D>& box() const { return box_; }
+    std::size_t memoryBytes() const;
+
+private:
+    std::int64_t cellOf(const Vec<D>& x) const;
+    void binParticles(const std::vector<Vec<D>>& pos);
+    template <class Visit> void forEachCandidate(const Vec<D>& x, const std::vector<Vec<D>>& pos, Visit&& visit) const;
+
+    Box<D> box_;
+    double cutoff_;
+    std::array<std::int64_t, D> cells_{};
+    Vec<D> cellSize_;
+    std::vector<std::int64_t> cellOfParticle_;
+    std::vector<std::uint32_t> cellStart_;      // particles of cell c: order_[cellStart_[c] .. cellStart_[c+1])
+    std::vector<std::uint32_t> order_;
+    std::vector<std::uint32_t> fluidCount_, wallCount_;
+    std::vector<std::size_t> rowStart_, wallStart_;
+    std::vector<std::uint32_t> list_;
+    std::vector<std::uint32_t> permutation_;
+};
+
+} // namespace sluice
