@@ -1,1 +1,2 @@
-
+add_executable(sluiceThroughput throughput.cpp)
+target_link_libraries(sluiceThroughput PRIVATE sluiceParticleGenerator)

@@ -1,1 +1,30 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
 
+# Unit tests: one file per module.
+add_executable(unitTests
+  unit/testKernel.cpp
+  unit/testRiemann.cpp
+  unit/testNeighbourSearch.cpp
+  unit/testDensityFilter.cpp
+  unit/testDict.cpp
+  unit/testTimeDirectory.cpp
+)
+target_link_libraries(unitTests PRIVATE sluice sluiceParticleGenerator GTest::gtest_main)
+gtest_discover_tests(unitTests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
+
+# Physics tests, sized for CI: each runs a short case and compares with an exact solution.
+add_executable(physicsTests
+  physics/testHydrostaticTank.cpp
+  physics/testTaylorGreen.cpp
+  physics/testDamBreak.cpp
+  physics/testRestart.cpp
+)
+target_link_libraries(physicsTests PRIVATE sluice sluiceParticleGenerator GTest::gtest_main)
+target_compile_definitions(physicsTests PRIVATE SLUICE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(physicsTests PROPERTIES LABELS physics DISCOVERY_TIMEOUT 60)
+
+# The applications end to end: command line, case errors, a tutorial run.
+add_test(NAME applications COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/applications/testApplications.sh
+         $<TARGET_FILE_DIR:sluiceSolver> ${PROJECT_SOURCE_DIR})
+set_tests_properties(applications PROPERTIES LABELS applications)

@@ -74,7 +74,7 @@ std::string schemeLine(const SphSchemes& s, double h) {
             : fmt::format("weighted (alpha = {})", s.alpha);
     return fmt::format("{}; kernel {} (h = {:.4g} m); time stepping {}, pair geometry {}", scheme,
                        Kernel::name(s.kernel), h, s.dualCriteria ? "dual-criteria" : "single-criterion",
-                       s.geometry == PairGeometry::frozen ? "frozen per advection step" : "updated per sub-step");
+                       s.geometry == GeometryMode::frozen ? "frozen per advection step" : "updated per sub-step");
 }
 
 template <int D> int run(const fs::path& caseDir, const ControlDict& control, const CaseSetup& base,

@@ -35,7 +35,9 @@ PhysicalProperties PhysicalProperties::read(const fs::path& caseDir) {
     if (pp.nu < 0) fluid.fail("nu", fmt::format("must not be negative, got {}", pp.nu));
     if (fluid.has("Umax")) pp.Umax = fluid.positive("Umax");
     const Dict eos = fluid.sub("eos");
-    eos.allowOnly({"type", "c0"});
+    eos.allowOnly({"type", "c0", "pBackground"});
+    pp.pBackground = eos.getOr<double>("pBackground", 0.0);
+    if (pp.pBackground < 0) eos.fail("pBackground", fmt::format("must not be negative, got {}", pp.pBackground));
     pp.eos = eos.choice("type", {"linear", "tait"}) == "linear" ? EosType::linear : EosType::tait;
     if (eos.has("c0")) pp.c0 = eos.positive("c0");
     if (!pp.c0 && !pp.Umax) eos.failHere("give 'c0', or 'Umax' in the fluid so that c0 = 10 Umax");
@@ -76,7 +78,7 @@ PhysicalProperties PhysicalProperties::read(const fs::path& caseDir) {
 
 SphSchemes SphSchemes::read(const fs::path& caseDir) {
     const Dict d = Dict::read(caseDir / "system/sphSchemes", "system/sphSchemes");
-    d.allowOnly({"interaction", "kernel", "densityFilter", "freeSurfaceReinitialisation", "timeStepping",
+    d.allowOnly({"interaction", "kernel", "densityFilter", "freeSurfaceReinitialisation", "densitySummation", "timeStepping",
                  "pairGeometry", "sortEvery"});
     SphSchemes s;
     const Dict in = d.sub("interaction");
@@ -91,10 +93,11 @@ SphSchemes SphSchemes::read(const fs::path& caseDir) {
         if (s.alpha < 0) in.fail("alpha", fmt::format("must not be negative, got {}", s.alpha));
     }
     const Dict k = d.subOrEmpty("kernel");
-    k.allowOnly({"type", "hOverDx"});
+    k.allowOnly({"type", "hOverDx", "latticeCorrection"});
     s.kernel = k.choiceOr("type", {"wendlandC2", "cubicSpline"}, "wendlandC2") == "wendlandC2"
                    ? KernelType::wendlandC2 : KernelType::cubicSpline;
     s.hOverDx = k.positiveOr("hOverDx", 1.3);
+    s.latticeCorrection = k.getOr<bool>("latticeCorrection", true);
 
     const Dict f = d.subOrEmpty("densityFilter");
     f.allowOnly({"type", "every"});
@@ -104,6 +107,9 @@ SphSchemes SphSchemes::read(const fs::path& caseDir) {
     s.filterEvery = f.getOr<int>("every", 20);
     if (s.filterEvery < 1) f.fail("every", fmt::format("must be a positive number of steps, got {}", s.filterEvery));
     s.freeSurfaceReinitialisation = d.getOr<bool>("freeSurfaceReinitialisation", false);
+    s.densitySummation = d.getOr<bool>("densitySummation", false);
+    if (s.densitySummation && s.freeSurfaceReinitialisation)
+        d.fail("densitySummation", "choose one of densitySummation (no free surface) and freeSurfaceReinitialisation");
 
     const Dict t = d.subOrEmpty("timeStepping");
     t.allowOnly({"scheme", "advectionCFL", "acousticCFL"});
@@ -111,8 +117,8 @@ SphSchemes SphSchemes::read(const fs::path& caseDir) {
     s.advectionCFL = t.positiveOr("advectionCFL", 0.25);
     s.acousticCFL = t.positiveOr("acousticCFL", 0.6);
     if (s.acousticCFL > 1.0) t.fail("acousticCFL", fmt::format("{} is above the stability limit 1", s.acousticCFL));
-    s.geometry = d.choiceOr("pairGeometry", {"frozen", "updated"}, "frozen") == "frozen" ? PairGeometry::frozen
-                                                                                           : PairGeometry::updated;
+    s.geometry = d.choiceOr("pairGeometry", {"frozen", "updated"}, "frozen") == "frozen" ? GeometryMode::frozen
+                                                                                           : GeometryMode::updated;
     s.sortEvery = d.getOr<int>("sortEvery", 50);
     if (s.sortEvery < 1) d.fail("sortEvery", fmt::format("must be a positive number of steps, got {}", s.sortEvery));
     return s;
@@ -131,7 +137,12 @@ ControlDict ControlDict::read(const fs::path& caseDir) {
     c.endTime = d.get<double>("endTime");
     if (!(c.endTime > c.startTime))
         d.fail("endTime", fmt::format("endTime {} must be after startTime {}", c.endTime, c.startTime));
-    if (d.has("deltaT") && d.get<std::string>("deltaT") != "auto") c.deltaT = d.positive("deltaT");
+    if (d.has("deltaT")) {
+        // 'auto' or a positive number; a list is "expected a number", not "expected a string".
+        bool automatic = false;
+        try { automatic = d.get<std::string>("deltaT") == "auto"; } catch (const CaseError&) {}
+        if (!automatic) c.deltaT = d.positive("deltaT");
+    }
     const auto wc = d.choiceOr("writeControl", {"adjustableRunTime", "runTime", "timeStep", "clockTime"},
                                "adjustableRunTime");
     c.writeControl = wc == "timeStep" ? WriteControl::timeStep : wc == "clockTime" ? WriteControl::clockTime

@@ -21,6 +21,7 @@ struct PhysicalProperties {
     double nu = 0;                      // kinematic viscosity; > 0 implies laminar viscosity
     EosType eos = EosType::linear;
     std::optional<double> c0;           // absent: 10 U_max
+    double pBackground = 0;             // background pressure of the EOS
     std::optional<double> Umax;         // the expected maximum speed (needed when c0 is absent)
     struct Wall { std::string name; bool noSlip = true; };
     std::vector<Wall> walls;
@@ -29,6 +30,7 @@ struct PhysicalProperties {
     std::vector<std::string> effects;   // extra effects named explicitly
 
     double soundSpeed() const { return c0 ? *c0 : 10.0 * *Umax; }
+    EquationOfState equationOfState() const { return {eos, rho0, soundSpeed(), pBackground}; }
     double referenceSpeed() const { return Umax ? *Umax : soundSpeed() / 10.0; }
     int wallIndex(const std::string& name) const;   // -1 when there is no such wall
     static PhysicalProperties read(const std::filesystem::path& caseDir);
@@ -37,7 +39,7 @@ struct PhysicalProperties {
 // system/sphSchemes
 enum class SchemeType { riemann, weighted };
 enum class FilterType { none, instant, incremental };
-enum class PairGeometry { frozen, updated };
+enum class GeometryMode { frozen, updated };
 
 struct SphSchemes {
     SchemeType scheme = SchemeType::riemann;
@@ -46,12 +48,14 @@ struct SphSchemes {
     double alpha = 0.02;                // weighted: artificial viscosity
     KernelType kernel = KernelType::wendlandC2;
     double hOverDx = 1.3;
+    bool latticeCorrection = true;      // scale the kernel gradient to be exact on the initial lattice
     FilterType filter = FilterType::none;
     int filterEvery = 20;
     bool freeSurfaceReinitialisation = false;
+    bool densitySummation = false;      // rho = summation density every advection step (no free surface)
     double advectionCFL = 0.25, acousticCFL = 0.6;
     bool dualCriteria = true;           // false: one acoustic step per advection step
-    PairGeometry geometry = PairGeometry::frozen;
+    GeometryMode geometry = GeometryMode::frozen;
     int sortEvery = 50;                 // advection steps between reorderings by cell
 
     static SphSchemes read(const std::filesystem::path& caseDir);

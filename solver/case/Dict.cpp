@@ -43,7 +43,10 @@ bool Dict::has(const std::string& key) const {
 }
 
 YAML::Node Dict::value(const std::string& key) const {
-    if (!has(key)) failHere(fmt::format("missing key '{}'", keyPath(key)));
+    if (!has(key)) {
+        if (node_.IsMap() && node_[key]) fail(key, "no value given");   // "key:" with nothing after it
+        failHere(fmt::format("missing key '{}'", key));                 // failHere adds " in 'path'"
+    }
     return node_[key];
 }
 
@@ -77,6 +80,19 @@ Dict Dict::sub(const std::string& key) const {
 Dict Dict::subOrEmpty(const std::string& key) const {
     if (!has(key)) return Dict(YAML::Node(YAML::NodeType::Map), file_, keyPath(key));
     return sub(key);
+}
+
+Dict::List Dict::list(const std::string& key) const {
+    YAML::Node n = value(key);
+    if (!n.IsSequence()) fail(key, "expected a list of dictionaries ('- { key: value }' lines)");
+    List out;
+    for (std::size_t k = 0; k < n.size(); ++k) {
+        const std::string path = fmt::format("{}[{}]", keyPath(key), k);
+        if (!n[k].IsMap())
+            throw CaseError(fmt::format("{}:{}: key '{}': expected a dictionary", file_, n[k].Mark().line + 1, path));
+        out.push_back(Dict(n[k], file_, path));
+    }
+    return out;
 }
 
 std::vector<std::string> Dict::keys() const {

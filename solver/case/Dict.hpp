@@ -23,6 +23,8 @@ public:
     Dict sub(const std::string& key) const;                 // required sub-dictionary (a map)
     Dict subOrEmpty(const std::string& key) const;          // an absent key reads as an empty map
     std::vector<std::string> keys() const;                  // the keys of a map, in file order
+    using List = std::vector<Dict>;
+    List list(const std::string& key) const;                // a list of dictionaries, as "- { ... }" lines
 
     template <class T> T get(const std::string& key) const;
     template <class T> T getOr(const std::string& key, const T& fallback) const {

@@ -1,7 +1,5 @@
 #include "core/Simulation.hpp"
 
-#include "interaction/PairPasses.hpp"
-
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 #include <tbb/parallel_reduce.h>
@@ -36,27 +34,36 @@ template <class F> std::pair<double, bool> maxOf(std::size_t n, F&& f) {
 
 } // namespace
 
+Kernel caseKernel(const CaseSetup& setup, int dimension) {
+    Kernel kernel(setup.schemes.kernel, dimension, setup.schemes.hOverDx * setup.dx);
+    if (setup.schemes.latticeCorrection) kernel.correctGradientOnLattice(dimension, setup.dx);
+    return kernel;
+}
+
 template <int D>
 Simulation<D>::Simulation(const CaseSetup& setup, Particles<D> particles, const Box<D>& grid, double time, long step) :
     setup_(setup), particles_(std::move(particles)), grid_(grid),
-    kernel_(setup.schemes.kernel, D, setup.schemes.hOverDx * setup.dx),
-    eos_(setup.physics.eos, setup.physics.rho0, setup.physics.soundSpeed()),
+    kernel_(caseKernel(setup, D)),
+    eos_(setup.physics.equationOfState()),
     // Frozen geometry is exact for the whole advection step; updated geometry needs a skin that the particles
     // cannot cross within a step (dual criteria: |v| dt_ad <= 0.25 h, checked after every sub-step).
-    neighbours_(grid, kernel_.support() + (setup.schemes.geometry == PairGeometry::updated ? 0.5 * kernel_.h() : 0.0)),
+    neighbours_(grid, kernel_.support() + (setup.schemes.geometry == GeometryMode::updated ? 0.5 * kernel_.h() : 0.0)),
     effects_(EffectRegistry::build<D>(setup)), time_(time), step_(step) {
     skin_ = neighbours_.cutoff() - kernel_.support();
     accPrior_.assign(particles_.nFluid, Vec<D>::Zero());
-    posGeometry_.reserve(particles_.size());
-    scratch_.reserve(particles_.nFluid);
-    updatePressure();
+    updateFromDensity();
     const auto [vmax, finite] = maxOf(particles_.nFluid, [&](std::size_t i) { return particles_.vel[i].norm(); });
     stats_.maxSpeed = vmax;
     stats_.finite = finite;
 }
 
-template <int D> void Simulation<D>::updatePressure() {
-    forEach(particles_.nFluid, [&](std::size_t i) { particles_.p[i] = eos_.pressure(particles_.rho[i]); });
+template <int D> void Simulation<D>::updateFromDensity() {
+    auto& P = particles_;
+    volume_.resize(P.size());
+    forEach(P.size(), [&](std::size_t i) {
+        if (i < P.nFluid) P.p[i] = eos_.pressure(P.rho[i]);
+        volume_[i] = P.mass[i] / P.rho[i];
+    });
 }
 
 template <int D> double Simulation<D>::advectionStepSize() const {
@@ -78,9 +85,23 @@ template <int D> void Simulation<D>::refreshNeighbours() {
             const double lo = grid_.lo[k], L = grid_.hi[k] - grid_.lo[k];
             forEach(P.nFluid, [&](std::size_t i) { P.pos[i][k] = lo + std::fmod(std::fmod(P.pos[i][k] - lo, L) + L, L); });
         }
-    if (step_ % setup_.schemes.sortEvery == 0) neighbours_.sortByCell(P);
+    if (step_ % setup_.schemes.sortEvery == 0) {
+        neighbours_.sortByCell(P);
+        updateFromDensity();
+    }
     neighbours_.build(P.pos, P.nFluid);
-    posGeometry_.assign(P.pos.begin(), P.pos.end());
+    if (setup_.schemes.geometry == GeometryMode::frozen) cachePairGeometry();
+    else posAtBuild_.assign(P.pos.begin(), P.pos.begin() + static_cast<long>(P.nFluid));
+}
+
+template <int D> void Simulation<D>::cachePairGeometry() {
+    const auto& P = particles_;
+    const auto& ns = neighbours_;
+    pairCache_.resize(ns.listSize());
+    forEach(P.nFluid, [&](std::size_t i) {
+        for (std::size_t k = ns.rowBegin(i); k < ns.rowEnd(i); ++k)
+            pairCache_[k] = CompactGeometry<D>::from(pairGeometry(grid_.separation(P.pos[i], P.pos[ns.neighbours()[k]]), kernel_));
+    });
 }
 
 template <int D> void Simulation<D>::advance(double tStop) {
@@ -107,28 +128,29 @@ template <int D> void Simulation<D>::advance(double tStop) {
 template <int D> void Simulation<D>::acousticStep(double dt) {
     bool periodic = false;
     for (int k = 0; k < D; ++k) periodic = periodic || grid_.periodic[k];
-    if (periodic) acousticStepImpl<true>(dt);
-    else acousticStepImpl<false>(dt);
+    if (setup_.schemes.geometry == GeometryMode::frozen) acousticStep(dt, CachedGeometry<D>{pairCache_.data()});
+    else if (periodic) acousticStep(dt, LiveGeometry<D, true>{particles_.pos.data(), &grid_, &kernel_});
+    else acousticStep(dt, LiveGeometry<D, false>{particles_.pos.data(), &grid_, &kernel_});
 }
 
-template <int D> template <bool Periodic> void Simulation<D>::acousticStepImpl(double dt) {
+template <int D> template <class Geometry> void Simulation<D>::acousticStep(double dt, const Geometry& geometry) {
     auto& P = particles_;
     const std::size_t n = P.nFluid;
-    const bool frozen = setup_.schemes.geometry == PairGeometry::frozen;
-    const PairInputs<D> in{P, frozen ? posGeometry_.data() : P.pos.data(), accPrior_, neighbours_, kernel_, eos_};
+    const PairInputs<D> in{P, volume_.data(), accPrior_, neighbours_, kernel_, eos_};
 
     forEach(n, [&](std::size_t i) {
         P.rho[i] += 0.5 * dt * P.drho[i];
         P.p[i] = eos_.pressure(P.rho[i]);
+        volume_[i] = P.mass[i] / P.rho[i];
         P.pos[i] += 0.5 * dt * P.vel[i];
     });
     auto passes = [&](const auto& scheme) {
-        forEach(n, [&](std::size_t i) { P.acc[i] = momentum<D, std::decay_t<decltype(scheme)>, Periodic>(in, scheme, i); });
+        forEach(n, [&](std::size_t i) { P.acc[i] = momentum(in, scheme, geometry, i); });
         forEach(n, [&](std::size_t i) {
             P.vel[i] += dt * P.acc[i];
             P.pos[i] += 0.5 * dt * P.vel[i];
         });
-        forEach(n, [&](std::size_t i) { P.drho[i] = continuity<D, std::decay_t<decltype(scheme)>, Periodic>(in, scheme, i); });
+        forEach(n, [&](std::size_t i) { P.drho[i] = continuity(in, scheme, geometry, i); });
     };
     if (setup_.schemes.scheme == SchemeType::riemann)
         passes(RiemannScheme{{setup_.schemes.eta, setup_.schemes.limiter}});
@@ -137,17 +159,18 @@ template <int D> template <bool Periodic> void Simulation<D>::acousticStepImpl(d
 
     const auto [vmax, finite] = maxOf(n, [&](std::size_t i) {
         P.rho[i] += 0.5 * dt * P.drho[i];
+        volume_[i] = P.mass[i] / P.rho[i];
         return std::isfinite(P.rho[i]) ? P.vel[i].norm() : P.rho[i];
     });
     stats_.maxSpeed = vmax;
     stats_.finite = finite;
     ++stats_.acousticSteps;
 
-    if (!frozen) {
-        const auto [moved, ok] = maxOf(n, [&](std::size_t i) { return (P.pos[i] - posGeometry_[i]).norm(); });
+    if (setup_.schemes.geometry == GeometryMode::updated) {
+        const auto [moved, ok] = maxOf(n, [&](std::size_t i) { return (P.pos[i] - posAtBuild_[i]).norm(); });
         if (ok && moved > 0.5 * skin_) {
             neighbours_.build(P.pos, P.nFluid);
-            posGeometry_.assign(P.pos.begin(), P.pos.end());
+            posAtBuild_.assign(P.pos.begin(), P.pos.begin() + static_cast<long>(n));
         }
     }
 }
@@ -155,7 +178,8 @@ template <int D> template <bool Periodic> void Simulation<D>::acousticStepImpl(d
 template <int D> std::size_t Simulation<D>::memoryBytes() const {
     const std::size_t perParticle = 3 * sizeof(Vec<D>) + 4 * sizeof(double) + 8 + 4;
     return particles_.size() * perParticle + neighbours_.memoryBytes() +
-           (accPrior_.capacity() + posGeometry_.capacity()) * sizeof(Vec<D>) + scratch_.capacity() * sizeof(double);
+           (accPrior_.capacity() + posAtBuild_.capacity()) * sizeof(Vec<D>) +
+           pairCache_.capacity() * sizeof(CompactGeometry<D>) + (scratch_.capacity() + volume_.capacity()) * sizeof(double);
 }
 
 template class Simulation<2>;

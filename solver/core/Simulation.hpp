@@ -6,6 +6,7 @@
 #include "core/Particles.hpp"
 #include "effects/Effect.hpp"
 #include "eos/EquationOfState.hpp"
+#include "interaction/PairPasses.hpp"
 #include "kernels/Kernel.hpp"
 #include "neighbours/NeighbourSearch.hpp"
 
@@ -19,6 +20,9 @@ struct StepStatistics {
     double maxSpeed = 0;
     bool finite = true;
 };
+
+// The kernel of a case: its type and h = hOverDx dx, with the lattice gradient correction when enabled.
+Kernel caseKernel(const CaseSetup& setup, int dimension);
 
 template <int D> class Simulation {
 public:
@@ -44,14 +48,17 @@ public:
     const CaseSetup& setup() const { return setup_; }
     std::vector<Vec<D>>& priorAcceleration() { return accPrior_; }
     std::vector<double>& scratch() { return scratch_; }
-    void updatePressure();
+    // Pressure and volume from the density, after anything changed the density.
+    void updateFromDensity();
+    // Wraps periodic positions, reorders by cell when due, and rebuilds the neighbour lists.
+    void refreshNeighbours();
 
 private:
     double advectionStepSize() const;
     double acousticStepSize() const;
     void acousticStep(double dt);
-    template <bool Periodic> void acousticStepImpl(double dt);
-    void refreshNeighbours();
+    template <class Geometry> void acousticStep(double dt, const Geometry& geometry);
+    void cachePairGeometry();
 
     CaseSetup setup_;
     Particles<D> particles_;
@@ -60,8 +67,10 @@ private:
     EquationOfState eos_;
     NeighbourSearch<D> neighbours_;
     std::vector<std::unique_ptr<Effect<D>>> effects_;
+    std::vector<double> volume_;         // m / rho, updated with rho
     std::vector<Vec<D>> accPrior_;       // acceleration without pressure (gravity, viscosity), per advection step
-    std::vector<Vec<D>> posGeometry_;    // positions the pair geometry is taken from (frozen mode) / built at
+    std::vector<CompactGeometry<D>> pairCache_;   // frozen mode: the pair geometry of the advection step
+    std::vector<Vec<D>> posAtBuild_;           // updated mode: positions the lists were built at
     std::vector<double> scratch_;
     double time_;
     long step_;

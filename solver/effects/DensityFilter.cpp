@@ -49,7 +49,7 @@ public:
             }
         });
         std::copy(filtered.begin(), filtered.end(), P.rho.begin());
-        sim.updatePressure();
+        sim.updateFromDensity();
     }
 
 private:

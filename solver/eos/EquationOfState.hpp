@@ -1,6 +1,8 @@
 #pragma once
-// Weakly-compressible equations of state: linear p = c0^2 (rho - rho0), or Tait
-// p = rho0 c0^2 / gamma ((rho/rho0)^gamma - 1) with gamma = 7. Inverses give the density of a wall state.
+// Weakly-compressible equations of state: linear p = pb + c0^2 (rho - rho0), or Tait
+// p = pb + rho0 c0^2 / gamma ((rho/rho0)^gamma - 1) with gamma = 7. The background pressure pb (0 by default)
+// keeps the pressure of an enclosed flow positive, where negative pressure would let particles clump (tensile
+// instability); a free surface needs pb = 0. Inverses give the density of a wall state.
 #include <cmath>
 
 namespace sluice {
@@ -9,15 +11,17 @@ enum class EosType { linear, tait };
 
 class EquationOfState {
 public:
-    EquationOfState(EosType type, double rho0, double c0) : type_(type), rho0_(rho0), c0_(c0) {}
+    EquationOfState(EosType type, double rho0, double c0, double background = 0) :
+        type_(type), rho0_(rho0), c0_(c0), background_(background) {}
 
     double pressure(double rho) const {
-        if (type_ == EosType::linear) return c0_ * c0_ * (rho - rho0_);
-        return rho0_ * c0_ * c0_ / gamma * (pow7(rho / rho0_) - 1.0);
+        if (type_ == EosType::linear) return background_ + c0_ * c0_ * (rho - rho0_);
+        return background_ + rho0_ * c0_ * c0_ / gamma * (pow7(rho / rho0_) - 1.0);
     }
     double density(double p) const {
-        if (type_ == EosType::linear) return rho0_ + p / (c0_ * c0_);
-        return rho0_ * std::pow(1.0 + gamma * p / (rho0_ * c0_ * c0_), 1.0 / gamma);
+        const double gauge = p - background_;
+        if (type_ == EosType::linear) return rho0_ + gauge / (c0_ * c0_);
+        return rho0_ * std::pow(1.0 + gamma * gauge / (rho0_ * c0_ * c0_), 1.0 / gamma);
     }
     double soundSpeed(double rho) const {
         if (type_ == EosType::linear) return c0_;
@@ -25,6 +29,7 @@ public:
     }
     double rho0() const { return rho0_; }
     double c0() const { return c0_; }
+    double backgroundPressure() const { return background_; }
     EosType type() const { return type_; }
 
     static constexpr double gamma = 7.0;
@@ -33,7 +38,7 @@ private:
     static double pow6(double x) { const double x3 = x * x * x; return x3 * x3; }
     static double pow7(double x) { return pow6(x) * x; }
     EosType type_;
-    double rho0_, c0_;
+    double rho0_, c0_, background_;
 };
 
 } // namespace sluice

@@ -15,20 +15,53 @@ namespace sluice {
 
 template <int D> struct PairInputs {
     const Particles<D>& particles;
-    const Vec<D>* geometry;                 // positions the pair geometry is taken from
+    const double* volume;                   // m / rho of every particle, kept current by the integrator
     const std::vector<Vec<D>>& accPrior;
     const NeighbourSearch<D>& neighbours;
     const Kernel& kernel;
     const EquationOfState& eos;
 };
 
-namespace detail {
+// The geometry of pair (i, j) at row entry k: unit vector e_ij (from i to j), distance r and W'(r).
+template <int D> struct PairGeometry {
+    Vec<D> e;
+    double r;
+    double dW;
+};
 
-template <int D, bool Periodic>
-inline Vec<D> separation(const Box<D>& box, const Vec<D>& a, const Vec<D>& b) {
-    if constexpr (Periodic) return box.separation(a, b);
-    else return a - b;
+template <int D> inline PairGeometry<D> pairGeometry(const Vec<D>& separation, const Kernel& kernel) {
+    const double r = separation.norm();
+    return {separation * (-1.0 / r), r, kernel.dW(r)};
 }
+
+// Geometry computed once per advection step (Zhang's frozen pair geometry), stored in single precision: the
+// pair loops stream the cache twice per acoustic step, and half the bytes is half the memory traffic. The
+// rounding (1e-7 relative) is symmetric in i and j, so momentum stays conserved to round-off.
+template <int D> struct CompactGeometry {
+    Eigen::Matrix<float, D, 1> e;
+    float r, dW;
+    static CompactGeometry from(const PairGeometry<D>& g) { return {g.e.template cast<float>(), float(g.r), float(g.dW)}; }
+};
+
+template <int D> struct CachedGeometry {
+    const CompactGeometry<D>* cache;
+    PairGeometry<D> operator()(std::size_t, std::size_t k, std::uint32_t) const {
+        const CompactGeometry<D>& g = cache[k];
+        return {g.e.template cast<double>(), double(g.r), double(g.dW)};
+    }
+};
+
+// Geometry recomputed from the current positions at every pass.
+template <int D, bool Periodic> struct LiveGeometry {
+    const Vec<D>* pos;
+    const Box<D>* box;
+    const Kernel* kernel;
+    PairGeometry<D> operator()(std::size_t i, std::size_t, std::uint32_t j) const {
+        return pairGeometry(Periodic ? box->separation(pos[i], pos[j]) : Vec<D>(pos[i] - pos[j]), *kernel);
+    }
+};
+
+namespace detail {
 
 // The mirrored state of wall particle w seen from fluid particle i (one-sided Riemann problem): the pressure is
 // extrapolated hydrostatically along e_iw with the fluid's acceleration without pressure.
@@ -43,63 +76,53 @@ inline PairState wallState(const PairInputs<D>& in, std::size_t i, std::size_t w
 } // namespace detail
 
 // dv_i/dt = a_prior_i + sum_j V_j P_ij / rho_i W'(r) e_ij
-template <int D, class Scheme, bool Periodic>
-inline Vec<D> momentum(const PairInputs<D>& in, const Scheme& scheme, std::size_t i) {
+template <int D, class Scheme, class Geometry>
+inline Vec<D> momentum(const PairInputs<D>& in, const Scheme& scheme, const Geometry& geometry, std::size_t i) {
     const auto& P = in.particles;
     const auto& ns = in.neighbours;
     const std::uint32_t* list = ns.neighbours();
-    const Vec<D> xi = in.geometry[i];
     const Vec<D> vi = P.vel[i];
     const PairState L{P.rho[i], P.p[i], in.eos.soundSpeed(P.rho[i])};
     Vec<D> sum = Vec<D>::Zero();
     for (std::size_t k = ns.rowBegin(i), end = ns.wallBegin(i); k < end; ++k) {
         const std::uint32_t j = list[k];
-        const Vec<D> d = detail::separation<D, Periodic>(ns.box(), xi, in.geometry[j]);
-        const double r = d.norm();
-        const Vec<D> e = d * (-1.0 / r);
+        const auto& g = geometry(i, k, j);
         const PairState R{P.rho[j], P.p[j], in.eos.soundSpeed(P.rho[j])};
-        const double UL = vi.dot(e), UR = P.vel[j].dot(e);
-        sum += (P.mass[j] / R.rho * scheme.P(L, R, UL, UR, r) * in.kernel.dW(r)) * e;
+        const double UL = vi.dot(g.e), UR = P.vel[j].dot(g.e);
+        sum += (in.volume[j] * scheme.P(L, R, UL, UR, g.r) * g.dW) * g.e;
     }
     for (std::size_t k = ns.wallBegin(i), end = ns.rowEnd(i); k < end; ++k) {
         const std::uint32_t w = list[k];
-        const Vec<D> d = detail::separation<D, Periodic>(ns.box(), xi, in.geometry[w]);
-        const double r = d.norm();
-        const Vec<D> e = d * (-1.0 / r);
-        const double UL = vi.dot(e), UR = -UL + 2.0 * P.vel[w].dot(e);
-        const PairState R = detail::wallState(in, i, w, L, e, r);
-        sum += (P.mass[w] / P.rho[w] * scheme.P(L, R, UL, UR, r) * in.kernel.dW(r)) * e;
+        const auto& g = geometry(i, k, w);
+        const double UL = vi.dot(g.e), UR = -UL + 2.0 * P.vel[w].dot(g.e);
+        const PairState R = detail::wallState(in, i, w, L, g.e, g.r);
+        sum += (in.volume[w] * scheme.P(L, R, UL, UR, g.r) * g.dW) * g.e;
     }
     return in.accPrior[i] + sum / L.rho;
 }
 
 // drho_i/dt = -rho_i sum_j V_j J_ij W'(r)
-template <int D, class Scheme, bool Periodic>
-inline double continuity(const PairInputs<D>& in, const Scheme& scheme, std::size_t i) {
+template <int D, class Scheme, class Geometry>
+inline double continuity(const PairInputs<D>& in, const Scheme& scheme, const Geometry& geometry, std::size_t i) {
     const auto& P = in.particles;
     const auto& ns = in.neighbours;
     const std::uint32_t* list = ns.neighbours();
-    const Vec<D> xi = in.geometry[i];
     const Vec<D> vi = P.vel[i];
     const PairState L{P.rho[i], P.p[i], in.eos.soundSpeed(P.rho[i])};
     double sum = 0;
     for (std::size_t k = ns.rowBegin(i), end = ns.wallBegin(i); k < end; ++k) {
         const std::uint32_t j = list[k];
-        const Vec<D> d = detail::separation<D, Periodic>(ns.box(), xi, in.geometry[j]);
-        const double r = d.norm();
-        const Vec<D> e = d * (-1.0 / r);
+        const auto& g = geometry(i, k, j);
         const PairState R{P.rho[j], P.p[j], in.eos.soundSpeed(P.rho[j])};
-        const double UL = vi.dot(e), UR = P.vel[j].dot(e);
-        sum += P.mass[j] / R.rho * scheme.J(L, R, UL, UR) * in.kernel.dW(r);
+        const double UL = vi.dot(g.e), UR = P.vel[j].dot(g.e);
+        sum += in.volume[j] * scheme.J(L, R, UL, UR) * g.dW;
     }
     for (std::size_t k = ns.wallBegin(i), end = ns.rowEnd(i); k < end; ++k) {
         const std::uint32_t w = list[k];
-        const Vec<D> d = detail::separation<D, Periodic>(ns.box(), xi, in.geometry[w]);
-        const double r = d.norm();
-        const Vec<D> e = d * (-1.0 / r);
-        const double UL = vi.dot(e), UR = -UL + 2.0 * P.vel[w].dot(e);
-        const PairState R = detail::wallState(in, i, w, L, e, r);
-        sum += P.mass[w] / P.rho[w] * scheme.J(L, R, UL, UR) * in.kernel.dW(r);
+        const auto& g = geometry(i, k, w);
+        const double UL = vi.dot(g.e), UR = -UL + 2.0 * P.vel[w].dot(g.e);
+        const PairState R = detail::wallState(in, i, w, L, g.e, g.r);
+        sum += in.volume[w] * scheme.J(L, R, UL, UR) * g.dW;
     }
     return -L.rho * sum;
 }

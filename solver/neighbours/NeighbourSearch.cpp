@@ -6,7 +6,9 @@
 #include <tbb/parallel_sort.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 namespace sluice {
@@ -15,13 +17,15 @@ template <int D>
 NeighbourSearch<D>::NeighbourSearch(const Box<D>& box, double cutoff) : box_(box), cutoff_(cutoff) {
     for (int k = 0; k < D; ++k) {
         const double L = box.hi[k] - box.lo[k];
-        cells_[k] = std::max<std::int64_t>(1, static_cast<std::int64_t>(std::floor(L / cutoff)));
-        if (box.periodic[k] && cells_[k] < 3)
-            throw std::invalid_argument("a periodic axis must be at least three kernel supports long");
+        cells_[k] = std::max<std::int64_t>(1, static_cast<std::int64_t>(std::floor(2.0 * L / cutoff)));
+        if (box.periodic[k] && cells_[k] < 5)
+            throw std::invalid_argument("a periodic axis must be at least 2.5 kernel supports long");
         cellSize_[k] = L / static_cast<double>(cells_[k]);
     }
     std::int64_t n = 1;
     for (int k = 0; k < D; ++k) n *= cells_[k];
+    if (n >= std::numeric_limits<std::uint32_t>::max())
+        throw std::invalid_argument("the neighbour grid would need more than 4e9 cells: is the domain right?");
     cellStart_.assign(static_cast<std::size_t>(n) + 1, 0);
 }
 
@@ -41,7 +45,7 @@ template <int D> void NeighbourSearch<D>::binParticles(const std::vector<Vec<D>>
     cellOfParticle_.resize(n);
     order_.resize(n);
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n), [&](const auto& r) {
-        for (std::size_t i = r.begin(); i != r.end(); ++i) cellOfParticle_[i] = cellOf(pos[i]);
+        for (std::size_t i = r.begin(); i != r.end(); ++i) cellOfParticle_[i] = static_cast<std::uint32_t>(cellOf(pos[i]));
     });
     std::fill(cellStart_.begin(), cellStart_.end(), 0);
     for (std::size_t i = 0; i < n; ++i) ++cellStart_[cellOfParticle_[i] + 1];
@@ -51,6 +55,9 @@ template <int D> void NeighbourSearch<D>::binParticles(const std::vector<Vec<D>>
     for (std::size_t i = 0; i < n; ++i) order_[cursor[cellOfParticle_[i]]++] = static_cast<std::uint32_t>(i);
 }
 
+// Cells are half a cutoff wide, so the stencil is [-2, 2] cells per axis (about 30 % fewer candidates than
+// cutoff-wide cells). Cells are numbered with x fastest, so the five cells of a stencil row are one contiguous
+// range of the cell order (two ranges where a periodic x axis wraps).
 template <int D>
 template <class Visit>
 void NeighbourSearch<D>::forEachCandidate(const Vec<D>& x, const std::vector<Vec<D>>& pos, Visit&& visit) const {
@@ -59,62 +66,91 @@ void NeighbourSearch<D>::forEachCandidate(const Vec<D>& x, const std::vector<Vec
         home[k] = std::clamp<std::int64_t>(static_cast<std::int64_t>(std::floor((x[k] - box_.lo[k]) / cellSize_[k])),
                                            0, cells_[k] - 1);
     const double cut2 = cutoff_ * cutoff_;
-    constexpr int stencil = D == 2 ? 9 : 27;
-    for (int s = 0; s < stencil; ++s) {
-        std::int64_t index = 0;
+    auto scan = [&](std::int64_t firstCell, std::int64_t lastCell) {
+        for (std::uint32_t m = cellStart_[firstCell], end = cellStart_[lastCell + 1]; m < end; ++m) {
+            const std::uint32_t j = order_[m];
+            if (box_.separation(x, pos[j]).squaredNorm() < cut2) visit(j);
+        }
+    };
+    constexpr int rows = D == 2 ? 5 : 25;
+    for (int s = 0; s < rows; ++s) {
+        std::int64_t rowIndex = 0;   // cell index of the row at x = 0
         bool inside = true;
         int code = s;
-        std::array<std::int64_t, D> c;
-        for (int k = 0; k < D; ++k) {
-            c[k] = home[k] + (code % 3) - 1;
-            code /= 3;
-            if (c[k] < 0 || c[k] >= cells_[k]) {
+        for (int k = D - 1; k >= 1; --k) {
+            const int offset = (k == 1 ? code % 5 : code / 5) - 2;
+            std::int64_t c = home[k] + offset;
+            if (c < 0 || c >= cells_[k]) {
                 if (!box_.periodic[k]) { inside = false; break; }
-                c[k] = (c[k] + cells_[k]) % cells_[k];
+                c = (c + cells_[k]) % cells_[k];
             }
+            rowIndex = rowIndex * cells_[k] + c;
         }
         if (!inside) continue;
-        for (int k = D - 1; k >= 0; --k) index = index * cells_[k] + c[k];
-        for (std::uint32_t m = cellStart_[index]; m < cellStart_[index + 1]; ++m) {
-            const std::uint32_t j = order_[m];
-            const Vec<D> d = box_.separation(x, pos[j]);
-            if (d.squaredNorm() < cut2) visit(j);
+        rowIndex *= cells_[0];
+        const std::int64_t lo = home[0] - 2, hi = home[0] + 2, n = cells_[0];
+        if (!box_.periodic[0]) {
+            scan(rowIndex + std::max<std::int64_t>(lo, 0), rowIndex + std::min(hi, n - 1));
+        } else if (lo < 0) {
+            scan(rowIndex, rowIndex + hi);
+            scan(rowIndex + lo + n, rowIndex + n - 1);
+        } else if (hi >= n) {
+            scan(rowIndex + lo, rowIndex + n - 1);
+            scan(rowIndex, rowIndex + hi - n);
+        } else {
+            scan(rowIndex + lo, rowIndex + hi);
         }
     }
 }
 
+// Rows are written in one pass straight into the list: each block of particles owns a slot of the list, sized
+// from the previous build with some headroom. A block that outgrows its slot is counted to the end; the slots are
+// then laid out again from the exact counts and the pass repeated (after a reordering, or a strong compression).
 template <int D> void NeighbourSearch<D>::build(const std::vector<Vec<D>>& pos, std::size_t nFluid) {
     binParticles(pos);
+    const std::size_t blocks = (nFluid + blockSize - 1) / blockSize;
+    rowStart_.resize(nFluid);
     fluidCount_.resize(nFluid);
     wallCount_.resize(nFluid);
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, nFluid), [&](const auto& r) {
-        for (std::size_t i = r.begin(); i != r.end(); ++i) {
-            std::uint32_t nf = 0, nw = 0;
-            forEachCandidate(pos[i], pos, [&](std::uint32_t j) {
-                if (j == i) return;
-                (j < nFluid ? nf : nw)++;
-            });
-            fluidCount_[i] = nf;
-            wallCount_[i] = nw;
-        }
-    });
-    rowStart_.resize(nFluid + 1);
-    wallStart_.resize(nFluid);
-    rowStart_[0] = 0;
-    for (std::size_t i = 0; i < nFluid; ++i) {
-        wallStart_[i] = rowStart_[i] + fluidCount_[i];
-        rowStart_[i + 1] = wallStart_[i] + wallCount_[i];
+    if (slotStart_.size() != blocks + 1) {
+        slotStart_.assign(blocks + 1, 0);   // empty slots: the first pass only counts
+        list_.clear();
     }
-    list_.resize(rowStart_[nFluid]);
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, nFluid), [&](const auto& r) {
-        for (std::size_t i = r.begin(); i != r.end(); ++i) {
-            std::size_t f = rowStart_[i], w = wallStart_[i];
-            forEachCandidate(pos[i], pos, [&](std::uint32_t j) {
-                if (j == i) return;
-                list_[j < nFluid ? f++ : w++] = j;
-            });
+    for (int attempt = 0; attempt < 2; ++attempt) {
+        std::atomic<bool> overflow{false};
+        tbb::parallel_for(tbb::blocked_range<std::size_t>(0, blocks, 1), [&](const auto& r) {
+            std::vector<std::uint32_t>& walls = wallScratch_.local();
+            for (std::size_t b = r.begin(); b != r.end(); ++b) {
+                std::size_t at = slotStart_[b];
+                const std::size_t slotEnd = slotStart_[b + 1];
+                for (std::size_t i = b * blockSize, end = std::min(nFluid, i + blockSize); i < end; ++i) {
+                    rowStart_[i] = at;
+                    walls.clear();
+                    std::uint32_t nf = 0;
+                    forEachCandidate(pos[i], pos, [&](std::uint32_t j) {
+                        if (j == i) return;
+                        if (j >= nFluid) walls.push_back(j);
+                        else if (at + nf++ < slotEnd) list_[at + nf - 1] = j;
+                    });
+                    fluidCount_[i] = nf;
+                    wallCount_[i] = static_cast<std::uint32_t>(walls.size());
+                    for (std::size_t w = 0; w < walls.size(); ++w)
+                        if (at + nf + w < slotEnd) list_[at + nf + w] = walls[w];
+                    at += nf + walls.size();
+                }
+                if (at > slotEnd) overflow = true;
+            }
+        });
+        if (!overflow) return;
+        // Lay the slots out from the exact counts, with 20 % headroom for the builds to come.
+        for (std::size_t b = 0; b < blocks; ++b) {
+            std::size_t pairs = 0;
+            for (std::size_t i = b * blockSize, end = std::min(nFluid, i + blockSize); i < end; ++i)
+                pairs += fluidCount_[i] + wallCount_[i];
+            slotStart_[b + 1] = slotStart_[b] + pairs + pairs / 5 + 16;
         }
-    });
+        list_.resize(slotStart_[blocks]);
+    }
 }
 
 template <int D> void NeighbourSearch<D>::sortByCell(Particles<D>& particles) {
@@ -134,10 +170,16 @@ template <int D> void NeighbourSearch<D>::sortByCell(Particles<D>& particles) {
     });
 }
 
+template <int D> std::size_t NeighbourSearch<D>::pairCount() const {
+    std::size_t n = 0;
+    for (std::size_t i = 0; i < rowStart_.size(); ++i) n += fluidCount_[i] + wallCount_[i];
+    return n;
+}
+
 template <int D> std::size_t NeighbourSearch<D>::memoryBytes() const {
     return list_.capacity() * sizeof(std::uint32_t) + cellStart_.capacity() * sizeof(std::uint32_t) +
            (order_.capacity() + permutation_.capacity() + fluidCount_.capacity() + wallCount_.capacity()) * 4 +
-           (rowStart_.capacity() + wallStart_.capacity() + cellOfParticle_.capacity()) * 8;
+           (rowStart_.capacity() + slotStart_.capacity()) * 8 + cellOfParticle_.capacity() * 4;
 }
 
 template class NeighbourSearch<2>;

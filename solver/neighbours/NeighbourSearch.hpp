@@ -1,9 +1,11 @@
 #pragma once
-// Cell-linked list with neighbour lists in compressed rows. Each fluid particle i owns the row
-// [rowBegin[i], rowEnd[i]); its fluid neighbours come first, [rowBegin[i], wallBegin[i]), then its wall
-// neighbours, [wallBegin[i], rowEnd[i]). Periodic axes use the minimum image. `sortByCell` reorders all particle
+// Cell-linked list with neighbour lists in rows. Each fluid particle i owns the row [rowBegin(i), rowEnd(i)) of
+// the list; its fluid neighbours come first, [rowBegin(i), wallBegin(i)), then its wall neighbours,
+// [wallBegin(i), rowEnd(i)). Rows need not be contiguous: the list keeps headroom between blocks of rows. Periodic axes use the minimum image. `sortByCell` reorders all particle
 // arrays so that particles of one cell are neighbours in memory, which keeps the pair loops in cache.
 #include "core/Particles.hpp"
+
+#include <tbb/enumerable_thread_specific.h>
 
 #include <array>
 #include <cstdint>
@@ -38,10 +40,12 @@ public:
     void sortByCell(Particles<D>& particles);
 
     std::size_t rowBegin(std::size_t i) const { return rowStart_[i]; }
-    std::size_t wallBegin(std::size_t i) const { return wallStart_[i]; }
-    std::size_t rowEnd(std::size_t i) const { return rowStart_[i + 1]; }
+    std::size_t wallBegin(std::size_t i) const { return rowStart_[i] + fluidCount_[i]; }
+    std::size_t rowEnd(std::size_t i) const { return rowStart_[i] + fluidCount_[i] + wallCount_[i]; }
     const std::uint32_t* neighbours() const { return list_.data(); }
-    std::size_t pairCount() const { return list_.size(); }
+    // The size of the list, rows and the headroom between them: arrays indexed like the list need this size.
+    std::size_t listSize() const { return list_.size(); }
+    std::size_t pairCount() const;
     double cutoff() const { return cutoff_; }
     const Box<D>& box() const { return box_; }
     std::size_t memoryBytes() const;
@@ -55,13 +59,16 @@ private:
     double cutoff_;
     std::array<std::int64_t, D> cells_{};
     Vec<D> cellSize_;
-    std::vector<std::int64_t> cellOfParticle_;
+    std::vector<std::uint32_t> cellOfParticle_;
     std::vector<std::uint32_t> cellStart_;      // particles of cell c: order_[cellStart_[c] .. cellStart_[c+1])
     std::vector<std::uint32_t> order_;
     std::vector<std::uint32_t> fluidCount_, wallCount_;
-    std::vector<std::size_t> rowStart_, wallStart_;
+    std::vector<std::size_t> rowStart_;
     std::vector<std::uint32_t> list_;
+    static constexpr std::size_t blockSize = 256;
+    std::vector<std::size_t> slotStart_;        // block b writes its rows into list_[slotStart_[b], slotStart_[b+1])
     std::vector<std::uint32_t> permutation_;
+    tbb::enumerable_thread_specific<std::vector<std::uint32_t>> wallScratch_;
 };
 
 } // namespace sluice

@@ -278,13 +278,24 @@ TEST_F(TimeDirectoryTest, TruncatedParticleFileThrowsCaseErrorNamingIt) {
     }
 }
 
-TEST_F(TimeDirectoryTest, TruncatedParticleFileThrowsEvenWithVtkWarningsSwitchedOff) {
+// VTK reports a short read only through its (global) warning display; with it off, the reader just leaves the
+// data set empty, and the error would be a misleading one.
+TEST_F(TimeDirectoryTest, TruncatedParticleFileGivesTheSameErrorWithVtkWarningsSwitchedOff) {
     writeTimeDirectory(caseDir, "1", randomState<2>(300, 200, true));
     const fs::path vtp = caseDir / "1" / "particles.vtp";
     const std::string whole = readText(vtp);
     writeBytes(vtp, whole.substr(0, whole.size() / 2));
+    const auto message = [&] {
+        try {
+            readTimeDirectory<2>(caseDir / "1");
+        } catch (const CaseError& e) {
+            return std::string(e.what());
+        }
+        return std::string("no CaseError");
+    };
+    const std::string heard = message();
     vtkObject::GlobalWarningDisplayOff();
-    EXPECT_THROW(readTimeDirectory<2>(caseDir / "1"), CaseError);
+    EXPECT_EQ(message(), heard);
     EXPECT_EQ(vtkObject::GetGlobalWarningDisplay(), 0);   // and left as it was
     vtkObject::GlobalWarningDisplayOn();
 }

@@ -1,1 +1,6 @@
+add_library(sluiceParticleGenerator STATIC ParticleGenerator.cpp)
+target_include_directories(sluiceParticleGenerator PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(sluiceParticleGenerator PUBLIC sluice)
 
+add_executable(sluiceParticles sluiceParticles.cpp)
+target_link_libraries(sluiceParticles PRIVATE sluiceParticleGenerator)

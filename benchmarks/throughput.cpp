@@ -1,0 +1,77 @@
+// Throughput of the time loop on the damBreak2D tutorial at a chosen size, in particle-steps per second
+// (fluid particles x acoustic steps / wall seconds of the loop). One run per process, so that peak_rss_mb is
+// this run's own. benchmarks/runThroughput runs the sizes and thread counts of the README.
+#include "ParticleGenerator.hpp"
+#include "case/Arguments.hpp"
+#include "core/Simulation.hpp"
+
+#include <fmt/format.h>
+#include <tbb/global_control.h>
+
+#include <sys/resource.h>
+
+#include <chrono>
+#include <cmath>
+#include <fstream>
+#include <iostream>
+
+namespace fs = std::filesystem;
+using namespace sluice;
+
+int main(int argc, char** argv) {
+    Arguments args("sluiceThroughput", "Times the damBreak2D time loop at about N fluid particles.",
+                   {{"particles", "N", "fluid particles (default 80000)"},
+                    {"threads", "T", "threads (default 2)"},
+                    {"steps", "S", "acoustic steps to time (default 400)"},
+                    {"tutorial", "DIR", "the damBreak2D case to size (default tutorials/damBreak2D)"}});
+    try {
+        if (!args.parse(argc, argv)) return 0;
+        const int target = args.getInt("particles", 80000), threads = args.getInt("threads", 2);
+        const long steps = args.getInt("steps", 400);
+        const fs::path tutorial = args.get("tutorial", "tutorials/damBreak2D");
+        tbb::global_control limit(tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(threads));
+
+        // The column is 2H x H = 1.2 m x 0.6 m: N = 0.72 / dx^2.
+        const fs::path dir = fs::temp_directory_path() / fmt::format("sluiceThroughput.{}", ::getpid());
+        fs::create_directories(dir);
+        fs::copy(tutorial / "system", dir / "system");
+        fs::copy(tutorial / "constant", dir / "constant");
+        const double dx = std::sqrt(0.72 / target);
+        std::ifstream in(tutorial / "system/particleDict");
+        std::string text((std::istreambuf_iterator<char>(in)), {}), line;
+        const auto at = text.find("\ndx:");
+        text.replace(at + 1, text.find('\n', at + 1) - at - 1, fmt::format("dx: {}", dx));
+        std::ofstream(dir / "system/particleDict") << text;
+
+        CaseSetup setup;
+        setup.physics = PhysicalProperties::read(dir);
+        setup.schemes = SphSchemes::read(dir);
+        auto generated = generateParticles<2>(dir);
+        fs::remove_all(dir);
+        setup.dx = generated.dx;
+        setup.hasWalls = generated.particles.nWall() > 0;
+        const std::size_t nFluid = generated.particles.nFluid;
+        Box<2> grid;
+        grid.lo = generated.particles.pos[0];
+        grid.hi = grid.lo;
+        for (const auto& x : generated.particles.pos) grid.lo = grid.lo.cwiseMin(x), grid.hi = grid.hi.cwiseMax(x);
+        Simulation<2> sim(setup, std::move(generated.particles), grid, 0.0, 0);
+
+        const auto start = std::chrono::steady_clock::now();
+        while (sim.statistics().acousticSteps < steps) sim.advance(1e9);
+        const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+
+        rusage usage{};
+        getrusage(RUSAGE_SELF, &usage);
+        const long done = sim.statistics().acousticSteps;
+        fmt::print("throughput case=damBreak2D particles={} threads={} steps={} seconds={:.3f} "
+                   "particle_steps_per_s={:.4g} peak_rss_mb={:.1f} solver_bytes_per_particle={:.0f}\n",
+                   nFluid, threads, done, seconds, static_cast<double>(nFluid) * static_cast<double>(done) / seconds,
+                   static_cast<double>(usage.ru_maxrss) / 1024.0,
+                   static_cast<double>(sim.memoryBytes()) / static_cast<double>(sim.particles().size()));
+        return 0;
+    } catch (const std::exception& e) {
+        fmt::print(stderr, "error: {}\n", e.what());
+        return 1;
+    }
+}

@@ -1,0 +1,63 @@
+#pragma once
+// A tutorial copied into a scratch directory, edited, generated and run by the physics tests.
+#include "ParticleGenerator.hpp"
+#include "app/RunCase.hpp"
+#include "io/TimeDirectory.hpp"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <sstream>
+
+namespace sluice::cases {
+
+class TestCase {
+public:
+    TestCase(const std::string& tutorial, const std::string& name) :
+        dir_(std::filesystem::temp_directory_path() / ("sluiceTest." + name + "." + std::to_string(::getpid()))) {
+        std::filesystem::remove_all(dir_);
+        std::filesystem::create_directories(dir_);
+        const std::filesystem::path source = std::filesystem::path(SLUICE_SOURCE_DIR) / "tutorials" / tutorial;
+        std::filesystem::copy(source / "system", dir_ / "system");
+        std::filesystem::copy(source / "constant", dir_ / "constant");
+    }
+    ~TestCase() { std::filesystem::remove_all(dir_); }
+    TestCase(const TestCase&) = delete;
+    TestCase& operator=(const TestCase&) = delete;
+
+    const std::filesystem::path& dir() const { return dir_; }
+
+    // Replaces the value of a top-level `key:` line of a case file.
+    void set(const std::string& file, const std::string& key, const std::string& value) {
+        std::ifstream in(dir_ / file);
+        std::stringstream text;
+        text << in.rdbuf();
+        const std::regex line("(^|\\n)" + key + ":[^\\n]*");
+        ASSERT_TRUE(std::regex_search(text.str(), line)) << "no key '" << key << "' in " << file;
+        std::ofstream(dir_ / file) << std::regex_replace(text.str(), line, "$1" + key + ": " + value);
+    }
+
+    template <int D> void generate() {
+        auto generated = generateParticles<D>(dir_);
+        writeTimeDirectory<D>(dir_, "0", {{0.0, 0, 0.0, generated.dx}, generated.particles, std::nullopt});
+        writeSeries(dir_);
+    }
+
+    int run(int threads = 0) {
+        log_.str("");
+        return runCase(dir_, {threads}, log_);
+    }
+    std::string log() const { return log_.str(); }
+
+    template <int D> TimeState<D> read(const std::string& time) const { return readTimeDirectory<D>(dir_ / time); }
+    template <int D> TimeState<D> latest() const { return read<D>(listTimes(dir_).back().second); }
+    std::vector<std::pair<double, std::string>> times() const { return listTimes(dir_); }
+
+private:
+    std::filesystem::path dir_;
+    std::stringstream log_;
+};
+
+} // namespace sluice::cases

@@ -1,0 +1,328 @@
+// Every case-file error, word for word: each is one line naming the file, the line and the key path, and says
+// what was expected (the valid keys, types or range). Dictionary-level errors go through Dict::parse; the case
+// readers read real files from a temporary case directory.
+#include "case/CaseFiles.hpp"
+
+#include <gtest/gtest.h>
+
+#include <unistd.h>
+
+#include <atomic>
+#include <fstream>
+#include <functional>
+
+using namespace sluice;
+namespace fs = std::filesystem;
+
+namespace {
+
+// The message of the CaseError that `f` throws; every message must be a single line.
+std::string errorOf(const std::function<void()>& f) {
+    try {
+        f();
+    } catch (const CaseError& e) {
+        const std::string what = e.what();
+        EXPECT_EQ(what.find('\n'), std::string::npos) << "not one line: " << what;
+        return what;
+    } catch (const std::exception& e) {
+        return std::string("not a CaseError: ") + e.what();
+    }
+    return "no error";
+}
+
+Dict parsed(const std::string& text) { return Dict::parse(text, "system/sphSchemes"); }
+
+// A fresh case directory under the system's temporary directory, removed afterwards.
+class CaseDirectory : public ::testing::Test {
+protected:
+    void SetUp() override {
+        static std::atomic<int> counter{0};
+        dir_ = fs::temp_directory_path() /
+               ("sluiceTestDict-" + std::to_string(::getpid()) + "-" + std::to_string(counter++) + "-" +
+                ::testing::UnitTest::GetInstance()->current_test_info()->name());
+        fs::remove_all(dir_);
+        fs::create_directories(dir_ / "system");
+        fs::create_directories(dir_ / "constant");
+    }
+    void TearDown() override { fs::remove_all(dir_); }
+
+    void write(const std::string& file, const std::string& text) const {
+        std::ofstream out(dir_ / file);
+        out << text;
+        ASSERT_TRUE(out.good()) << "cannot write " << (dir_ / file);
+    }
+    std::string schemesError(const std::string& text) const {
+        write("system/sphSchemes", text);
+        return errorOf([&] { SphSchemes::read(dir_); });
+    }
+    std::string controlError(const std::string& text) const {
+        write("system/controlDict", text);
+        return errorOf([&] { ControlDict::read(dir_); });
+    }
+    std::string physicsError(const std::string& text) const {
+        write("constant/physicalProperties", text);
+        return errorOf([&] { PhysicalProperties::read(dir_); });
+    }
+
+    fs::path dir_;
+};
+
+// A valid fluid block, to which each physicalProperties test adds one mistake.
+const std::string water = "fluids:\n"
+                          "  water:\n"
+                          "    rho0: 1000\n"
+                          "    eos: { type: linear, c0: 20 }\n";
+
+} // namespace
+
+// ---- Dictionary level ----
+// The texts after "malformed YAML:" are yaml-cpp's own (Debian 12's 0.7); only the file and line are ours.
+
+TEST(DictErrors, MalformedYamlNamesTheLine) {
+    EXPECT_EQ(errorOf([] { parsed("a: 1\nb: : 2\n"); }), "system/sphSchemes:2: malformed YAML: illegal map value");
+    EXPECT_EQ(errorOf([] { parsed("a: 1\n  b: 2\n"); }), "system/sphSchemes:2: malformed YAML: illegal map value");
+    EXPECT_EQ(errorOf([] { parsed("# comment\na: 1\n\tb: 2\n"); }),
+              "system/sphSchemes:3: malformed YAML: illegal tab when looking for indentation");
+}
+
+TEST(DictErrors, TopLevelListOrScalarIsNotADictionary) {
+    EXPECT_EQ(errorOf([] { parsed("# a list\n- 1\n- 2\n"); }),
+              "system/sphSchemes:2: expected a dictionary of 'key: value' lines");
+    EXPECT_EQ(errorOf([] { parsed("just words\n"); }),
+              "system/sphSchemes:1: expected a dictionary of 'key: value' lines");
+}
+
+TEST(DictErrors, EmptyFileIsAnEmptyDictionary) {
+    EXPECT_EQ(errorOf([] { parsed("").get<double>("endTime"); }), "system/sphSchemes:1: missing key 'endTime'");
+    EXPECT_EQ(errorOf([] { parsed("# only a comment\n").get<double>("endTime"); }),
+              "system/sphSchemes:1: missing key 'endTime'");
+    EXPECT_TRUE(parsed("").keys().empty());
+}
+
+TEST(DictErrors, MissingKeyNamesTheDictionaryItBelongsIn) {
+    EXPECT_EQ(errorOf([] { parsed("# header\nb: 1\n").get<double>("a"); }), "system/sphSchemes:2: missing key 'a'");
+    // Inside a sub-dictionary: the line of that dictionary, and its path.
+    EXPECT_EQ(errorOf([] { parsed("b: 1\nkernel:\n  type: wendlandC2\n").sub("kernel").get<double>("hOverDx"); }),
+              "system/sphSchemes:3: missing key 'hOverDx' in 'kernel'");
+    EXPECT_EQ(errorOf([] { parsed("b: 1\nt: { a: { x: 1 } }\n").sub("t").sub("a").get<double>("y"); }),
+              "system/sphSchemes:2: missing key 'y' in 't.a'");
+}
+
+TEST(DictErrors, KeyWithoutAValueIsNotAMissingKey) {
+    EXPECT_EQ(errorOf([] { parsed("a: 1\nendTime:\n").get<double>("endTime"); }),
+              "system/sphSchemes:2: key 'endTime': no value given");
+    EXPECT_EQ(errorOf([] { parsed("a: 1\nkernel:\n").sub("kernel"); }),
+              "system/sphSchemes:2: key 'kernel': no value given");
+    // ... but an optional key without a value takes its default.
+    EXPECT_EQ(parsed("a: 1\nendTime:\n").getOr<double>("endTime", 4.0), 4.0);
+}
+
+TEST(DictErrors, UnknownKeyListsTheValidKeys) {
+    EXPECT_EQ(errorOf([] { parsed("a: 1\nb: 2\ncee: 3\n").allowOnly({"a", "b", "c"}); }),
+              "system/sphSchemes:3: key 'cee': unknown key; valid keys: a, b, c");
+    EXPECT_EQ(errorOf([] { parsed("k:\n  a: 1\n  typo: 2\n").sub("k").allowOnly({"a"}); }),
+              "system/sphSchemes:3: key 'k.typo': unknown key; valid keys: a");
+}
+
+TEST(DictErrors, UnknownTypeListsTheValidTypes) {
+    EXPECT_EQ(errorOf([] { parsed("a: 1\nkernel: { type: wendland }\n").sub("kernel").choice("type", {"wendlandC2", "cubicSpline"}); }),
+              "system/sphSchemes:2: key 'kernel.type': unknown type 'wendland'; valid types: wendlandC2, cubicSpline");
+}
+
+TEST(DictErrors, WrongKindOfValue) {
+    EXPECT_EQ(errorOf([] { parsed("a: abc\n").get<double>("a"); }),
+              "system/sphSchemes:1: key 'a': expected a number, got 'abc'");
+    EXPECT_EQ(errorOf([] { parsed("a: [1, 2]\n").get<double>("a"); }),
+              "system/sphSchemes:1: key 'a': expected a number, got 'a list or dictionary'");
+    EXPECT_EQ(errorOf([] { parsed("a: 1.5\n").get<int>("a"); }),
+              "system/sphSchemes:1: key 'a': expected an integer, got '1.5'");
+    EXPECT_EQ(errorOf([] { parsed("a: maybe\n").get<bool>("a"); }),
+              "system/sphSchemes:1: key 'a': expected true or false, got 'maybe'");
+    EXPECT_EQ(errorOf([] { parsed("a: { x: 1 }\n").get<std::string>("a"); }),
+              "system/sphSchemes:1: key 'a': expected a string, got 'a list or dictionary'");
+    EXPECT_EQ(errorOf([] { parsed("a: 3\n").sub("a"); }),
+              "system/sphSchemes:1: key 'a': expected a dictionary ('{ key: value, ... }')");
+    EXPECT_EQ(errorOf([] { parsed("a: [x, [y]]\n").names("a"); }),
+              "system/sphSchemes:1: key 'a': expected a list of names, as [a, b]");
+}
+
+TEST(DictErrors, PositiveRefusesZeroNegativeAndNaN) {
+    EXPECT_EQ(errorOf([] { parsed("dx: -0.01\n").positive("dx"); }),
+              "system/sphSchemes:1: key 'dx': must be positive, got -0.01");
+    EXPECT_EQ(errorOf([] { parsed("dx: 0\n").positive("dx"); }), "system/sphSchemes:1: key 'dx': must be positive, got 0");
+    EXPECT_EQ(errorOf([] { parsed("dx: .nan\n").positive("dx"); }),
+              "system/sphSchemes:1: key 'dx': must be positive, got nan");
+    EXPECT_EQ(parsed("dx: 1e-3\n").positive("dx"), 1e-3);
+}
+
+TEST(DictErrors, NumbersNeedTheRightCount) {
+    EXPECT_EQ(errorOf([] { parsed("a: 1\nmin: [0, 1]\n").numbers("min", 3); }),
+              "system/sphSchemes:2: key 'min': expected 3 numbers, got 2");
+    EXPECT_EQ(errorOf([] { parsed("min: [0, 1, 2]\n").numbers("min", 2); }),
+              "system/sphSchemes:1: key 'min': expected 2 numbers, got 3");
+    EXPECT_EQ(errorOf([] { parsed("min: [0, x, 2]\n").numbers("min", 3); }),
+              "system/sphSchemes:1: key 'min': expected a list of 3 numbers, as [0, 1, 2]");
+    EXPECT_EQ(errorOf([] { parsed("min: 0\n").numbers("min", 2); }),
+              "system/sphSchemes:1: key 'min': expected a list of 2 numbers, as [0, 1]");
+}
+
+TEST(DictErrors, ListsOfDictionaries) {
+    EXPECT_EQ(errorOf([] { parsed("regions: 3\n").list("regions"); }),
+              "system/sphSchemes:1: key 'regions': expected a list of dictionaries ('- { key: value }' lines)");
+    EXPECT_EQ(errorOf([] { parsed("regions:\n  - { type: box }\n  - 3\n").list("regions"); }),
+              "system/sphSchemes:3: key 'regions[1]': expected a dictionary");
+    EXPECT_EQ(errorOf([] { parsed("regions:\n  - { type: box }\n  - { type: tank }\n").list("regions")[1].get<double>("dx"); }),
+              "system/sphSchemes:3: missing key 'dx' in 'regions[1]'");
+}
+
+// ---- Case files ----
+
+TEST_F(CaseDirectory, MissingFilesCannotBeRead) {
+    EXPECT_EQ(errorOf([&] { SphSchemes::read(dir_); }), "system/sphSchemes: cannot read the file");
+    EXPECT_EQ(errorOf([&] { ControlDict::read(dir_); }), "system/controlDict: cannot read the file");
+    EXPECT_EQ(errorOf([&] { PhysicalProperties::read(dir_); }), "constant/physicalProperties: cannot read the file");
+}
+
+TEST_F(CaseDirectory, ValidFilesRead) {
+    // The harness itself: minimal files read, with the documented defaults.
+    write("system/sphSchemes", "interaction: { scheme: riemann }\n");
+    const SphSchemes s = SphSchemes::read(dir_);
+    EXPECT_EQ(s.kernel, KernelType::wendlandC2);
+    EXPECT_EQ(s.hOverDx, 1.3);
+    EXPECT_EQ(s.acousticCFL, 0.6);
+    write("system/controlDict", "endTime: 1\nwriteInterval: 0.1\ndeltaT: auto\n");
+    const ControlDict c = ControlDict::read(dir_);
+    EXPECT_EQ(c.endTime, 1.0);
+    EXPECT_FALSE(c.deltaT.has_value());
+    write("constant/physicalProperties", "dimension: 2\n" + water);
+    const PhysicalProperties p = PhysicalProperties::read(dir_);
+    EXPECT_EQ(p.fluidName, "water");
+    EXPECT_EQ(p.soundSpeed(), 20.0);
+}
+
+TEST_F(CaseDirectory, SphSchemesErrors) {
+    EXPECT_EQ(schemesError(""), "system/sphSchemes:1: missing key 'interaction'");
+    EXPECT_EQ(schemesError("interaction: { scheme: riemann }\nkernal: { type: wendlandC2 }\n"),
+              "system/sphSchemes:2: key 'kernal': unknown key; valid keys: interaction, kernel, densityFilter, "
+              "freeSurfaceReinitialisation, timeStepping, pairGeometry, sortEvery");
+    EXPECT_EQ(schemesError("interaction: { scheme: godunov }\n"),
+              "system/sphSchemes:1: key 'interaction.scheme': unknown type 'godunov'; valid types: riemann, weighted");
+    EXPECT_EQ(schemesError("interaction: { scheme: riemann, alpha: 0.1 }\n"),
+              "system/sphSchemes:1: key 'interaction.alpha': unknown key; valid keys: scheme, limiter, eta");
+    EXPECT_EQ(schemesError("interaction: { scheme: weighted, alpha: -0.1 }\n"),
+              "system/sphSchemes:1: key 'interaction.alpha': must not be negative, got -0.1");
+    EXPECT_EQ(schemesError("interaction: { scheme: riemann, limiter: strong }\n"),
+              "system/sphSchemes:1: key 'interaction.limiter': unknown type 'strong'; valid types: lowDissipation, none");
+    EXPECT_EQ(schemesError("interaction: { scheme: riemann }\nkernel: { type: wendland }\n"),
+              "system/sphSchemes:2: key 'kernel.type': unknown type 'wendland'; valid types: wendlandC2, cubicSpline");
+    EXPECT_EQ(schemesError("interaction: { scheme: riemann }\nkernel:\n  type: wendlandC2\n  hOverDx: -1\n"),
+              "system/sphSchemes:4: key 'kernel.hOverDx': must be positive, got -1");
+    EXPECT_EQ(schemesError("interaction: { scheme: riemann }\ndensityFilter: { type: shepard }\n"),
+              "system/sphSchemes:2: key 'densityFilter.type': unknown type 'shepard'; valid types: none, instant, "
+              "incremental");
+    EXPECT_EQ(schemesError("interaction: { scheme: riemann }\ndensityFilter: { type: instant, every: 0 }\n"),
+              "system/sphSchemes:2: key 'densityFilter.every': must be a positive number of steps, got 0");
+    EXPECT_EQ(schemesError("interaction: { scheme: riemann }\ndensityFilter: { type: instant, every: 2.5 }\n"),
+              "system/sphSchemes:2: key 'densityFilter.every': expected an integer, got '2.5'");
+    EXPECT_EQ(schemesError("interaction: { scheme: riemann }\nfreeSurfaceReinitialisation: yes please\n"),
+              "system/sphSchemes:2: key 'freeSurfaceReinitialisation': expected true or false, got 'yes please'");
+    EXPECT_EQ(schemesError("interaction: { scheme: riemann }\ntimeStepping: { acousticCFL: 1.5 }\n"),
+              "system/sphSchemes:2: key 'timeStepping.acousticCFL': 1.5 is above the stability limit 1");
+    EXPECT_EQ(schemesError("interaction: { scheme: riemann }\ntimeStepping: { acousticCFL: fast }\n"),
+              "system/sphSchemes:2: key 'timeStepping.acousticCFL': expected a number, got 'fast'");
+    EXPECT_EQ(schemesError("interaction: { scheme: riemann }\ntimeStepping: { advectionCFL: 0 }\n"),
+              "system/sphSchemes:2: key 'timeStepping.advectionCFL': must be positive, got 0");
+    EXPECT_EQ(schemesError("interaction: { scheme: riemann }\npairGeometry: moving\n"),
+              "system/sphSchemes:2: key 'pairGeometry': unknown type 'moving'; valid types: frozen, updated");
+    EXPECT_EQ(schemesError("interaction: { scheme: riemann }\nsortEvery: 0\n"),
+              "system/sphSchemes:2: key 'sortEvery': must be a positive number of steps, got 0");
+}
+
+TEST_F(CaseDirectory, ControlDictErrors) {
+    EXPECT_EQ(controlError("writeInterval: 0.1\n"), "system/controlDict:1: missing key 'endTime'");
+    EXPECT_EQ(controlError("endTime: soon\nwriteInterval: 0.1\n"),
+              "system/controlDict:1: key 'endTime': expected a number, got 'soon'");
+    EXPECT_EQ(controlError("startTime: 2\nendTime: 1\nwriteInterval: 0.1\n"),
+              "system/controlDict:2: key 'endTime': endTime 1 must be after startTime 2");
+    EXPECT_EQ(controlError("startTime: 1\nendTime: 1\nwriteInterval: 0.1\n"),
+              "system/controlDict:2: key 'endTime': endTime 1 must be after startTime 1");
+    EXPECT_EQ(controlError("endTime: 1\n"), "system/controlDict:1: missing key 'writeInterval'");
+    EXPECT_EQ(controlError("endTime: 1\nwriteInterval: 0\n"),
+              "system/controlDict:2: key 'writeInterval': must be positive, got 0");
+    EXPECT_EQ(controlError("endTime: 1\nwriteInterval: 0.1\nwritePrecision: 18\n"),
+              "system/controlDict:3: key 'writePrecision': must be between 1 and 17, got 18");
+    EXPECT_EQ(controlError("endTime: 1\nwriteInterval: 0.1\nwritePrecision: 0\n"),
+              "system/controlDict:3: key 'writePrecision': must be between 1 and 17, got 0");
+    EXPECT_EQ(controlError("endTime: 1\nwriteInterval: 0.1\ndeltaT: -1\n"),
+              "system/controlDict:3: key 'deltaT': must be positive, got -1");
+    EXPECT_EQ(controlError("endTime: 1\nwriteInterval: 0.1\ndeltaT: fast\n"),
+              "system/controlDict:3: key 'deltaT': expected a number, got 'fast'");
+    EXPECT_EQ(controlError("endTime: 1\nwriteInterval: 0.1\ndeltaT: [0.1]\n"),
+              "system/controlDict:3: key 'deltaT': expected a number, got 'a list or dictionary'");
+    EXPECT_EQ(controlError("endTime: 1\nwriteInterval: 0.1\nwriteFormat: ascii\n"),
+              "system/controlDict:3: key 'writeFormat': unknown type 'ascii'; valid types: binary");
+    EXPECT_EQ(controlError("endTime: 1\nwriteInterval: 0.1\npurgeWrite: -1\n"),
+              "system/controlDict:3: key 'purgeWrite': must not be negative, got -1");
+    EXPECT_EQ(controlError("endTime: 1\nwriteInterval: 0.1\nstopAt: never\n"),
+              "system/controlDict:3: key 'stopAt': unknown type 'never'; valid types: endTime, writeNow, noWriteNow");
+    EXPECT_EQ(controlError("endTime: 1\nwriteInterval: 0.1\nendtime: 3\n"),
+              "system/controlDict:3: key 'endtime': unknown key; valid keys: application, startFrom, startTime, "
+              "stopAt, endTime, deltaT, writeControl, writeInterval, purgeWrite, writeFormat, writePrecision, "
+              "runTimeModifiable, logInterval");
+}
+
+TEST_F(CaseDirectory, PhysicalPropertiesErrors) {
+    EXPECT_EQ(physicsError("dimension: 4\n" + water), "constant/physicalProperties:1: key 'dimension': must be 2 or 3, got 4");
+    EXPECT_EQ(physicsError("dimension: 2.5\n" + water),
+              "constant/physicalProperties:1: key 'dimension': expected an integer, got '2.5'");
+    EXPECT_EQ(physicsError("dimension: 2\n"), "constant/physicalProperties:1: missing key 'fluids'");
+    EXPECT_EQ(physicsError("dimension: 2\nfluids:\n"), "constant/physicalProperties:2: key 'fluids': no value given");
+    EXPECT_EQ(physicsError("dimension: 2\n" + water + "  oil:\n    rho0: 900\n    eos: { type: linear, c0: 20 }\n"),
+              "constant/physicalProperties:3: exactly one fluid is supported, found 2 in 'fluids'");
+    EXPECT_EQ(physicsError("dimension: 2\nfluids: {}\n"),
+              "constant/physicalProperties:2: exactly one fluid is supported, found 0 in 'fluids'");
+    EXPECT_EQ(physicsError("dimension: 2\nfluids:\n  water: 1000\n"),
+              "constant/physicalProperties:3: key 'fluids.water': expected a dictionary ('{ key: value, ... }')");
+    EXPECT_EQ(physicsError("dimension: 2\nfluids:\n  water: { eos: { type: linear, c0: 20 } }\n"),
+              "constant/physicalProperties:3: missing key 'rho0' in 'fluids.water'");
+    EXPECT_EQ(physicsError("dimension: 2\nfluids:\n  water:\n    rho0: -1000\n    eos: { type: linear, c0: 20 }\n"),
+              "constant/physicalProperties:4: key 'fluids.water.rho0': must be positive, got -1000");
+    EXPECT_EQ(physicsError("dimension: 2\nfluids:\n  water:\n    rho0: 1000\n    mu: 1e-3\n    eos: { type: linear, c0: 20 }\n"),
+              "constant/physicalProperties:5: key 'fluids.water.mu': unknown key; valid keys: rho0, nu, eos, Umax");
+    EXPECT_EQ(physicsError("dimension: 2\nfluids:\n  water:\n    rho0: 1000\n    nu: -1e-6\n    eos: { type: linear, c0: 20 }\n"),
+              "constant/physicalProperties:5: key 'fluids.water.nu': must not be negative, got -1e-06");
+    EXPECT_EQ(physicsError("dimension: 2\nfluids:\n  water:\n    rho0: 1000\n    eos: { type: stiffened, c0: 20 }\n"),
+              "constant/physicalProperties:5: key 'fluids.water.eos.type': unknown type 'stiffened'; valid types: "
+              "linear, tait");
+    EXPECT_EQ(physicsError("dimension: 2\nfluids:\n  water:\n    rho0: 1000\n    eos: { type: linear }\n"),
+              "constant/physicalProperties:5: give 'c0', or 'Umax' in the fluid so that c0 = 10 Umax in "
+              "'fluids.water.eos'");
+    EXPECT_EQ(physicsError("dimension: 2\n" + water + "gravity: [0, -9.81, 0]\n"),
+              "constant/physicalProperties:6: key 'gravity': expected 2 numbers, got 3");
+    EXPECT_EQ(physicsError("dimension: 2\n" + water + "viscosity: 1\n"),
+              "constant/physicalProperties:6: key 'viscosity': unknown key; valid keys: dimension, gravity, fluids, "
+              "walls, periodic, domain, effects");
+}
+
+TEST_F(CaseDirectory, PhysicalPropertiesDomainAndPeriodicErrors) {
+    const std::string square = "domain: { min: [0, 0], max: [1, 1] }\n";
+    EXPECT_EQ(physicsError("dimension: 2\n" + water + "periodic: [x, z]\n" + square),
+              "constant/physicalProperties:6: key 'periodic': unknown axis 'z'; valid axes: x, y");
+    EXPECT_EQ(physicsError("dimension: 3\n" + water + "periodic: [x, w]\ndomain: { min: [0, 0, 0], max: [1, 1, 1] }\n"),
+              "constant/physicalProperties:6: key 'periodic': unknown axis 'w'; valid axes: x, y, z");
+    EXPECT_EQ(physicsError("dimension: 2\n" + water + "periodic: [x]\n"),
+              "constant/physicalProperties:6: key 'periodic': periodic axes need 'domain: { min: [...], max: [...] }'");
+    EXPECT_EQ(physicsError("dimension: 2\n" + water + "domain: { min: [0, 0], max: [1, 0] }\n"),
+              "constant/physicalProperties:6: key 'domain.max': must exceed min on every axis (axis y)");
+    EXPECT_EQ(physicsError("dimension: 2\n" + water + "domain: { min: [0, 0, 0], max: [1, 1] }\n"),
+              "constant/physicalProperties:6: key 'domain.min': expected 2 numbers, got 3");
+}
+
+TEST_F(CaseDirectory, PhysicalPropertiesWallErrors) {
+    EXPECT_EQ(physicsError("dimension: 2\n" + water + "walls:\n  tank: { noSlip: maybe }\n"),
+              "constant/physicalProperties:7: key 'walls.tank.noSlip': expected true or false, got 'maybe'");
+    EXPECT_EQ(physicsError("dimension: 2\n" + water + "walls:\n  tank: { slip: true }\n"),
+              "constant/physicalProperties:7: key 'walls.tank.slip': unknown key; valid keys: noSlip");
+    EXPECT_EQ(physicsError("dimension: 2\n" + water + "walls:\n  tank:\n"),
+              "constant/physicalProperties:7: key 'walls.tank': no value given");
+}

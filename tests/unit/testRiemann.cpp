@@ -1,0 +1,81 @@
+// The Riemann pair interaction: its states, the sign of the low-dissipation limiter, and exact conservation of
+// momentum by the pair terms.
+#include "interaction/PairPasses.hpp"
+
+#include <gtest/gtest.h>
+
+#include <random>
+
+using namespace sluice;
+
+TEST(RiemannSolver, EqualStatesGiveThatState) {
+    const RiemannSolver solver{3.0, true};
+    EXPECT_DOUBLE_EQ(solver.pStar(5.0, 5.0, 0.3, 0.3, 1000, 30), 5.0);
+    EXPECT_DOUBLE_EQ(RiemannSolver::UStar(5.0, 5.0, 0.3, 0.3, 1000, 30), 0.3);
+}
+
+TEST(RiemannSolver, LinearisedAcousticStates) {
+    // U* = Ubar + (pL - pR) / (2 rhobar cbar); p* = pbar + rhobar beta (UL - UR) / 2, beta = min(eta (UL-UR), c).
+    const double rho = 1000, c = 20, UL = 0.5, UR = -0.1, pL = 3000, pR = 1000;
+    EXPECT_DOUBLE_EQ(RiemannSolver::UStar(pL, pR, UL, UR, rho, c), 0.2 + 2000.0 / (2 * rho * c));
+    const RiemannSolver limited{3.0, true}, plain{3.0, false};
+    EXPECT_DOUBLE_EQ(limited.pStar(pL, pR, UL, UR, rho, c), 2000 + 0.5 * rho * (3.0 * 0.6) * 0.6);
+    EXPECT_DOUBLE_EQ(plain.pStar(pL, pR, UL, UR, rho, c), 2000 + 0.5 * rho * c * 0.6);
+    // A strong compression saturates the limiter at the acoustic value.
+    EXPECT_DOUBLE_EQ(limited.pStar(pL, pR, 10.0, -10.0, rho, c), plain.pStar(pL, pR, 10.0, -10.0, rho, c));
+}
+
+TEST(RiemannSolver, LimiterRepelsCompressingPairsOnly) {
+    const RiemannSolver limited{3.0, true}, plain{3.0, false};
+    const double rho = 1000, c = 20, p = 2000;
+    // Approaching (UL > UR): extra repulsion above the mean pressure.
+    EXPECT_GT(limited.pStar(p, p, 0.2, -0.2, rho, c), p);
+    // Separating (UL < UR): the limiter adds nothing; the plain solver would pull the pair together.
+    EXPECT_DOUBLE_EQ(limited.pStar(p, p, -0.2, 0.2, rho, c), p);
+    EXPECT_LT(plain.pStar(p, p, -0.2, 0.2, rho, c), p);
+}
+
+namespace {
+
+// A random cloud of fluid particles in a box without walls: the momentum pass must conserve total momentum.
+template <class Scheme> void expectMomentumConserved(const Scheme& scheme) {
+    constexpr int D = 2;
+    std::mt19937 rng(7);
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    const double dx = 0.05;
+    Particles<D> P;
+    P.resize(400);
+    P.nFluid = P.size();
+    for (std::size_t i = 0; i < P.size(); ++i) {
+        P.pos[i] = Vec<D>(u(rng), u(rng));
+        P.vel[i] = Vec<D>(u(rng) - 0.5, u(rng) - 0.5);
+        P.rho[i] = 1000 * (1 + 0.01 * (u(rng) - 0.5));
+        P.mass[i] = 1000 * dx * dx * (1 + 0.1 * u(rng));
+    }
+    const EquationOfState eos(EosType::tait, 1000, 20);
+    for (std::size_t i = 0; i < P.size(); ++i) P.p[i] = eos.pressure(P.rho[i]);
+    const Kernel W(KernelType::wendlandC2, D, 1.3 * dx);
+    Box<D> box;
+    box.lo = Vec<D>(0, 0);
+    box.hi = Vec<D>(1, 1);
+    NeighbourSearch<D> search(box, W.support());
+    search.build(P.pos, P.nFluid);
+    const std::vector<Vec<D>> accPrior(P.size(), Vec<D>::Zero());
+    std::vector<double> volume(P.size());
+    for (std::size_t i = 0; i < P.size(); ++i) volume[i] = P.mass[i] / P.rho[i];
+    const PairInputs<D> in{P, volume.data(), accPrior, search, W, eos};
+    const LiveGeometry<D, false> geometry{P.pos.data(), &box, &W};
+    Vec<D> total = Vec<D>::Zero(), scale = Vec<D>::Zero();
+    for (std::size_t i = 0; i < P.size(); ++i) {
+        const Vec<D> f = P.mass[i] * momentum(in, scheme, geometry, i);
+        total += f;
+        scale += f.cwiseAbs();
+    }
+    EXPECT_LT(total.norm(), 1e-12 * scale.norm()) << "sum of m a = " << total.transpose();
+}
+
+} // namespace
+
+TEST(PairTerms, RiemannConservesMomentumExactly) { expectMomentumConserved(RiemannScheme{{3.0, true}}); }
+TEST(PairTerms, PlainRiemannConservesMomentumExactly) { expectMomentumConserved(RiemannScheme{{3.0, false}}); }
+TEST(PairTerms, WeightedConservesMomentumExactly) { expectMomentumConserved(WeightedScheme{0.1, 0.065}); }
