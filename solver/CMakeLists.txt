@@ -12,6 +12,7 @@ add_library(sluice SHARED
   effects/Gravity.cpp
   effects/LaminarViscosity.cpp
   effects/Periodic.cpp
+  effects/TransportVelocityCorrection.cpp
   io/TimeDirectory.cpp
   neighbours/NeighbourSearch.cpp
   time/RunTime.cpp

@@ -78,7 +78,7 @@ PhysicalProperties PhysicalProperties::read(const fs::path& caseDir) {
 
 SphSchemes SphSchemes::read(const fs::path& caseDir) {
     const Dict d = Dict::read(caseDir / "system/sphSchemes", "system/sphSchemes");
-    d.allowOnly({"interaction", "kernel", "densityFilter", "freeSurfaceReinitialisation", "densitySummation", "timeStepping",
+    d.allowOnly({"interaction", "kernel", "densityFilter", "freeSurfaceReinitialisation", "densitySummation", "transportVelocity", "divergenceCorrection", "timeStepping",
                  "pairGeometry", "sortEvery"});
     SphSchemes s;
     const Dict in = d.sub("interaction");
@@ -108,6 +108,12 @@ SphSchemes SphSchemes::read(const fs::path& caseDir) {
     if (s.filterEvery < 1) f.fail("every", fmt::format("must be a positive number of steps, got {}", s.filterEvery));
     s.freeSurfaceReinitialisation = d.getOr<bool>("freeSurfaceReinitialisation", false);
     s.densitySummation = d.getOr<bool>("densitySummation", false);
+    s.divergenceCorrection = d.getOr<bool>("divergenceCorrection", false);
+    if (d.has("transportVelocity")) {
+        const Dict tv = d.sub("transportVelocity");
+        tv.allowOnly({"coefficient"});
+        s.transportVelocity = tv.positiveOr("coefficient", 0.2);
+    }
     if (s.densitySummation && s.freeSurfaceReinitialisation)
         d.fail("densitySummation", "choose one of densitySummation (no free surface) and freeSurfaceReinitialisation");
 

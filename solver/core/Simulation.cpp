@@ -1,5 +1,7 @@
 #include "core/Simulation.hpp"
 
+#include <Eigen/LU>
+
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 #include <tbb/parallel_reduce.h>
@@ -90,8 +92,31 @@ template <int D> void Simulation<D>::refreshNeighbours() {
         updateFromDensity();
     }
     neighbours_.build(P.pos, P.nFluid);
+}
+
+template <int D> void Simulation<D>::freezeGeometry() {
     if (setup_.schemes.geometry == GeometryMode::frozen) cachePairGeometry();
-    else posAtBuild_.assign(P.pos.begin(), P.pos.begin() + static_cast<long>(P.nFluid));
+    else posAtBuild_.assign(particles_.pos.begin(), particles_.pos.begin() + static_cast<long>(particles_.nFluid));
+    if (setup_.schemes.divergenceCorrection) computeDivergenceCorrection();
+}
+
+// B_i = -(sum_j V_j r_ij (x) grad_i W_ij)^-1 = -(sum_j V_j r W'(r) e e^T)^-1, walls included. Where the kernel
+// support is cut (a free surface) the moment is singular: B_i falls back to the identity there.
+template <int D> void Simulation<D>::computeDivergenceCorrection() {
+    const auto& P = particles_;
+    const auto& ns = neighbours_;
+    correction_.resize(P.nFluid);
+    forEach(P.nFluid, [&](std::size_t i) {
+        Eigen::Matrix<double, D, D> M = Eigen::Matrix<double, D, D>::Zero();
+        for (std::size_t k = ns.rowBegin(i); k < ns.rowEnd(i); ++k) {
+            const std::uint32_t j = ns.neighbours()[k];
+            const auto g = pairGeometry(grid_.separation(P.pos[i], P.pos[j]), kernel_);
+            M += (P.mass[j] / P.rho[j] * g.r * g.dW) * (g.e * g.e.transpose());
+        }
+        const Eigen::Matrix<double, D, D> B = -M.inverse();
+        const double trace = B.trace() / D;
+        correction_[i] = (trace > 0.5 && trace < 2.0 && B.allFinite()) ? B : Eigen::Matrix<double, D, D>::Identity();
+    });
 }
 
 template <int D> void Simulation<D>::cachePairGeometry() {
@@ -108,6 +133,8 @@ template <int D> void Simulation<D>::advance(double tStop) {
     const double dtAd = std::min(advectionStepSize(), tStop - time_);
     refreshNeighbours();
     for (auto& e : effects_) e->correctDensity(*this);
+    for (auto& e : effects_) e->correctPosition(*this);
+    freezeGeometry();
     forEach(particles_.nFluid, [&](std::size_t i) { accPrior_[i].setZero(); });
     for (auto& e : effects_) e->addPriorAcceleration(*this);
 
@@ -136,7 +163,8 @@ template <int D> void Simulation<D>::acousticStep(double dt) {
 template <int D> template <class Geometry> void Simulation<D>::acousticStep(double dt, const Geometry& geometry) {
     auto& P = particles_;
     const std::size_t n = P.nFluid;
-    const PairInputs<D> in{P, volume_.data(), accPrior_, neighbours_, kernel_, eos_};
+    const PairInputs<D> in{P, volume_.data(), accPrior_, neighbours_, kernel_, eos_,
+                           setup_.schemes.divergenceCorrection ? correction_.data() : nullptr};
 
     forEach(n, [&](std::size_t i) {
         P.rho[i] += 0.5 * dt * P.drho[i];

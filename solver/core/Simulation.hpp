@@ -52,6 +52,8 @@ public:
     void updateFromDensity();
     // Wraps periodic positions, reorders by cell when due, and rebuilds the neighbour lists.
     void refreshNeighbours();
+    // Takes the pair geometry of the advection step (frozen mode) or the positions the lists were built at.
+    void freezeGeometry();
 
 private:
     double advectionStepSize() const;
@@ -59,6 +61,7 @@ private:
     void acousticStep(double dt);
     template <class Geometry> void acousticStep(double dt, const Geometry& geometry);
     void cachePairGeometry();
+    void computeDivergenceCorrection();
 
     CaseSetup setup_;
     Particles<D> particles_;
@@ -71,6 +74,7 @@ private:
     std::vector<Vec<D>> accPrior_;       // acceleration without pressure (gravity, viscosity), per advection step
     std::vector<CompactGeometry<D>> pairCache_;   // frozen mode: the pair geometry of the advection step
     std::vector<Vec<D>> posAtBuild_;           // updated mode: positions the lists were built at
+    std::vector<Eigen::Matrix<double, D, D>> correction_;   // divergence correction B_i of the advection step
     std::vector<double> scratch_;
     double time_;
     long step_;

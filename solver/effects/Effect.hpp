@@ -30,6 +30,8 @@ public:
     virtual double maxAdvectionStep(const Simulation<D>&) const { return std::numeric_limits<double>::infinity(); }
     // After the neighbour lists are refreshed, before the prior acceleration: filters, reinitialisation.
     virtual void correctDensity(Simulation<D>&) {}
+    // After the density corrections: small position corrections (shifting), before the pair geometry is taken.
+    virtual void correctPosition(Simulation<D>&) {}
     // Adds the acceleration without pressure (gravity, viscous) to Simulation::priorAcceleration().
     virtual void addPriorAcceleration(Simulation<D>&) {}
 };

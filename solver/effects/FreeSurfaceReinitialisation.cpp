@@ -1,7 +1,8 @@
 // Zhang's density reinitialisation, every advection step, from the summation density rho_sum:
 //   free surface (sphSchemes freeSurfaceReinitialisation: true)  rho = rho_sum + max(0, rho* - rho_sum) rho0 / rho*
-//     inside the fluid (rho* >= rho_sum) it keeps the continuity density to second order; at a free surface,
-//     where the kernel is cut, it takes the summation density and so keeps the surface from expanding;
+//     where the continuity density rho* has drifted below the summation density it takes rho_sum; where it is
+//     above (a compressed region, or a free surface, whose cut kernel makes rho_sum small) it keeps rho* to
+//     second order, so a surface particle keeps its density instead of reading the deficient kernel sum;
 //   internal flows (sphSchemes densitySummation: true)           rho = rho_sum
 //     for flows without a free surface: the density cannot drift as the particle lattice deforms.
 #include "effects/SummationDensity.hpp"

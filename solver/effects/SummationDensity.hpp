@@ -1,8 +1,8 @@
 #pragma once
 // The summation density rho_sum_i = sum_j m_j W_ij / S over i itself, its fluid neighbours and its wall
 // neighbours (walls counted at rho0), where S is the kernel's sum over a full lattice of the case's spacing
-// (Zhang's rho0 sigma_i / sigma_0). Without S the lattice's 1e-3 quadrature error would become a pressure error
-// of 1e-3 rho0 c0^2, as large as rho g H.
+// (Zhang's rho0 sigma_i / sigma_0). Without S the lattice's 1 % quadrature error (Wendland C2, h = 1.3 dx)
+// would become a pressure error of 0.01 rho0 c0^2, larger than rho g H.
 #include "core/Simulation.hpp"
 
 namespace sluice {

@@ -20,6 +20,7 @@ template <int D> struct PairInputs {
     const NeighbourSearch<D>& neighbours;
     const Kernel& kernel;
     const EquationOfState& eos;
+    const Eigen::Matrix<double, D, D>* correction = nullptr;   // divergence correction B_i, when enabled
 };
 
 // The geometry of pair (i, j) at row entry k: unit vector e_ij (from i to j), distance r and W'(r).
@@ -101,30 +102,45 @@ inline Vec<D> momentum(const PairInputs<D>& in, const Scheme& scheme, const Geom
     return in.accPrior[i] + sum / L.rho;
 }
 
-// drho_i/dt = -rho_i sum_j V_j J_ij W'(r)
-template <int D, class Scheme, class Geometry>
-inline double continuity(const PairInputs<D>& in, const Scheme& scheme, const Geometry& geometry, std::size_t i) {
+// drho_i/dt = -rho_i sum_j V_j J_ij W'(r). With the divergence correction B_i = -(sum_j V_j r_ij (x) grad W)^-1
+// the gradient becomes B_i grad W, which makes the divergence of any linear velocity field exact on any particle
+// distribution: drho_i/dt = -rho_i sum_j V_j W' [v_ij . B_i e + (J - (U_L - U_R)) e . B_i e].
+template <bool Corrected, int D, class Scheme, class Geometry>
+inline double continuityPass(const PairInputs<D>& in, const Scheme& scheme, const Geometry& geometry, std::size_t i) {
     const auto& P = in.particles;
     const auto& ns = in.neighbours;
     const std::uint32_t* list = ns.neighbours();
     const Vec<D> vi = P.vel[i];
     const PairState L{P.rho[i], P.p[i], in.eos.soundSpeed(P.rho[i])};
+    auto term = [&](const Vec<D>& e, const Vec<D>& vij, double UL, double UR, double J) {
+        if constexpr (Corrected) {
+            const Vec<D> Be = in.correction[i] * e;
+            return vij.dot(Be) + (J - (UL - UR)) * e.dot(Be);
+        } else {
+            return J;
+        }
+    };
     double sum = 0;
     for (std::size_t k = ns.rowBegin(i), end = ns.wallBegin(i); k < end; ++k) {
         const std::uint32_t j = list[k];
         const auto& g = geometry(i, k, j);
         const PairState R{P.rho[j], P.p[j], in.eos.soundSpeed(P.rho[j])};
         const double UL = vi.dot(g.e), UR = P.vel[j].dot(g.e);
-        sum += in.volume[j] * scheme.J(L, R, UL, UR) * g.dW;
+        sum += in.volume[j] * term(g.e, vi - P.vel[j], UL, UR, scheme.J(L, R, UL, UR)) * g.dW;
     }
     for (std::size_t k = ns.wallBegin(i), end = ns.rowEnd(i); k < end; ++k) {
         const std::uint32_t w = list[k];
         const auto& g = geometry(i, k, w);
         const double UL = vi.dot(g.e), UR = -UL + 2.0 * P.vel[w].dot(g.e);
         const PairState R = detail::wallState(in, i, w, L, g.e, g.r);
-        sum += in.volume[w] * scheme.J(L, R, UL, UR) * g.dW;
+        sum += in.volume[w] * term(g.e, 2.0 * (vi - P.vel[w]), UL, UR, scheme.J(L, R, UL, UR)) * g.dW;
     }
     return -L.rho * sum;
+}
+
+template <int D, class Scheme, class Geometry>
+inline double continuity(const PairInputs<D>& in, const Scheme& scheme, const Geometry& geometry, std::size_t i) {
+    return in.correction ? continuityPass<true>(in, scheme, geometry, i) : continuityPass<false>(in, scheme, geometry, i);
 }
 
 } // namespace sluice

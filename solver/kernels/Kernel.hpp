@@ -73,7 +73,7 @@ public:
     }
 
     // dx^d sum_j W(|r_j|) over a full square (cubic) lattice of spacing dx, i itself included: the discrete
-    // counterpart of the kernel's unit integral (1 to a few 1e-3 at h = 1.3 dx).
+    // counterpart of the kernel's unit integral (1.0105 for Wendland C2 at h = 1.3 dx in 2-D).
     double latticeSum(int dimension, double dx) const {
         const int n = static_cast<int>(std::ceil(support() / dx));
         double sum = 0;

@@ -33,7 +33,7 @@ template <int D> std::int64_t NeighbourSearch<D>::cellOf(const Vec<D>& x) const 
     std::int64_t index = 0;
     for (int k = D - 1; k >= 0; --k) {
         auto c = static_cast<std::int64_t>(std::floor((x[k] - box_.lo[k]) / cellSize_[k]));
-        c = std::clamp<std::int64_t>(c, 0, cells_[k] - 1);
+        c = box_.periodic[k] ? ((c % cells_[k]) + cells_[k]) % cells_[k] : std::clamp<std::int64_t>(c, 0, cells_[k] - 1);
         index = index * cells_[k] + c;
     }
     return index;
@@ -62,9 +62,11 @@ template <int D>
 template <class Visit>
 void NeighbourSearch<D>::forEachCandidate(const Vec<D>& x, const std::vector<Vec<D>>& pos, Visit&& visit) const {
     std::array<std::int64_t, D> home;
-    for (int k = 0; k < D; ++k)
-        home[k] = std::clamp<std::int64_t>(static_cast<std::int64_t>(std::floor((x[k] - box_.lo[k]) / cellSize_[k])),
-                                           0, cells_[k] - 1);
+    for (int k = 0; k < D; ++k) {
+        const auto c = static_cast<std::int64_t>(std::floor((x[k] - box_.lo[k]) / cellSize_[k]));
+        // Outside the box: wrapped on a periodic axis, binned into the border cell otherwise.
+        home[k] = box_.periodic[k] ? ((c % cells_[k]) + cells_[k]) % cells_[k] : std::clamp<std::int64_t>(c, 0, cells_[k] - 1);
+    }
     const double cut2 = cutoff_ * cutoff_;
     auto scan = [&](std::int64_t firstCell, std::int64_t lastCell) {
         for (std::uint32_t m = cellStart_[firstCell], end = cellStart_[lastCell + 1]; m < end; ++m) {

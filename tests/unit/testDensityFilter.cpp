@@ -2,7 +2,8 @@
 //   instant (0th-order Shepard)  rho_i = sum_j m_j W_ij / sum_j V_j W_ij
 //   incremental                  rho_i = sum_j m_j W_ij / min(1, sum_j (m_j / rho*_j) W_ij)
 // with j over the fluid neighbours and i itself, walls excluded; and Zhang's free-surface reinitialisation
-//   rho_i = rho_sum + max(0, rho* - rho_sum) rho0 / rho*,  rho_sum = sum_j m_j W_ij (walls counted at rho0).
+//   rho_i = rho_sum + max(0, rho* - rho_sum) rho0 / rho*,  rho_sum = sum_j m_j W_ij / S (walls counted at rho0,
+//   S the kernel's sum over a full lattice of the case's spacing).
 // Each is checked on a perfect lattice (periodic, so every particle has full support) and against the formula
 // evaluated independently here, by brute force over all particles.
 #include "core/Simulation.hpp"
@@ -251,6 +252,8 @@ TEST(DensityFilter, FilterRunsOnlyEveryNthStep) {
 }
 
 // ---- Free-surface reinitialisation ----
+// rho_sum is normalised by the kernel's sum S over a full lattice of the case's spacing (Zhang's
+// rho0 sigma_i / sigma_0), so that a perfect lattice sums to rho0 exactly; S is taken here independently.
 
 namespace {
 
@@ -266,39 +269,47 @@ CaseSetup reinitialisationSetup(double dx) {
 
 } // namespace
 
-TEST(FreeSurfaceReinitialisation, InsideTheFluidKeepsTheContinuityDensityToSecondOrder) {
-    // Full periodic lattice: rho_sum = rho0 (1 + eps) everywhere. With rho* 0.2 % above it, the result is
-    // rho_sum + (rho* - rho_sum) rho0 / rho*, within (rho* - rho_sum)(rho* - rho0)/rho* of rho*.
+TEST(FreeSurfaceReinitialisation, PerfectLatticeSumsToRho0) {
+    // rho* = rho0 on a full periodic lattice: rho_sum = rho0 (the normalisation removes the lattice's 1 % kernel-sum
+    // error), and rho0 comes back.
     const double dx = 0.05;
     CaseSetup s = reinitialisationSetup(dx);
     Box<2> grid = unitBox();
     makePeriodic(s, grid, {true, true});
-    const double rhoSum = rho0 * latticeKernelSum(Kernel(KernelType::wendlandC2, 2, 1.3 * dx), dx);
-    const double rhoStar = 1.002 * rhoSum;
-    const double expected = reinitialised(rhoSum, rhoStar);
-    ASSERT_LT(expected, rhoStar);   // not simply rho*: the rho0 / rho* factor is checked too
+    for (const auto& [id, rho] : corrected(s, lattice(20, 20, dx, rho0), grid, "freeSurfaceReinitialisation"))
+        EXPECT_NEAR(rho, rho0, roundoff * rho0) << "particle " << id;
+}
+
+TEST(FreeSurfaceReinitialisation, AboveTheSummationDensityKeepsTheContinuityDensityToSecondOrder) {
+    // Full lattice, rho_sum = rho0, rho* = 1.002 rho0: rho_sum + (rho* - rho_sum) rho0 / rho*, which is rho*
+    // less (rho* - rho_sum)(rho* - rho0) / rho* = 4e-6 rho0 (well above the 1e-12 rounding tolerance).
+    const double dx = 0.05, rhoStar = 1.002 * rho0;
+    CaseSetup s = reinitialisationSetup(dx);
+    Box<2> grid = unitBox();
+    makePeriodic(s, grid, {true, true});
+    const double expected = reinitialised(rho0, rhoStar);
+    ASSERT_LT(expected, rhoStar - 1e-6 * rho0);   // not simply rho*: the rho0 / rho* factor is checked too
     for (const auto& [id, rho] : corrected(s, lattice(20, 20, dx, rhoStar), grid, "freeSurfaceReinitialisation"))
         EXPECT_NEAR(rho, expected, roundoff * rho0) << "particle " << id;
 }
 
-TEST(FreeSurfaceReinitialisation, WhereTheSummationDensityIsHigherItIsTaken) {
-    // rho* below the summation density: max(0, .) = 0 and the summation density replaces rho*.
+TEST(FreeSurfaceReinitialisation, BelowTheSummationDensityTakesTheSummationDensity) {
+    // rho* below the summation density (an expanded continuity density inside the fluid): max(0, .) = 0 and the
+    // summation density rho0 replaces rho*.
     const double dx = 0.05;
     CaseSetup s = reinitialisationSetup(dx);
     Box<2> grid = unitBox();
     makePeriodic(s, grid, {true, true});
-    const double rhoSum = rho0 * latticeKernelSum(Kernel(KernelType::wendlandC2, 2, 1.3 * dx), dx);
-    for (const auto& [id, rho] :
-         corrected(s, lattice(20, 20, dx, 0.998 * rhoSum), grid, "freeSurfaceReinitialisation"))
-        EXPECT_NEAR(rho, rhoSum, roundoff * rho0) << "particle " << id;
+    for (const auto& [id, rho] : corrected(s, lattice(20, 20, dx, 0.998 * rho0), grid, "freeSurfaceReinitialisation"))
+        EXPECT_NEAR(rho, rho0, roundoff * rho0) << "particle " << id;
 }
 
 TEST(FreeSurfaceReinitialisation, FreeSurfaceKeepsTheContinuityDensityInsteadOfTension) {
-    // A half-filled box, periodic in x, on three layers of wall particles. At the top rows the kernel is cut, so
-    // rho_sum < rho*, and the formula keeps ~rho* (no surface tension from a kernel deficit); in the bulk the
-    // summation density rho0 (1 + eps) exceeds rho* = 1.001 rho0 and is taken. The walls have a density
-    // other than rho0 to check that they are counted at rho0: m_j rho0 / rho_j.
-    const double dx = 0.05, rhoStar = 1.001 * rho0, rhoWall = 1.03 * rho0;
+    // A half-filled box, periodic in x, on three layers of wall particles, rho* = 0.999 rho0. In the bulk the
+    // summation density rho0 is above rho* and is taken. At the top row the kernel is cut, rho_sum ~ 0.8 rho0 is
+    // below rho*, and the formula keeps ~rho*: taking rho_sum there would be a tension of 0.2 rho0 c0^2. The
+    // walls have a density other than rho0 to check that they are counted at rho0: m_j rho0 / rho_j.
+    const double dx = 0.05, rhoStar = 0.999 * rho0, rhoWall = 1.03 * rho0;
     const int nx = 20, ny = 10, layers = 3;
     Particles<2> P;
     P.resize(static_cast<std::size_t>(nx * (ny + layers)));
@@ -323,6 +334,7 @@ TEST(FreeSurfaceReinitialisation, FreeSurfaceKeepsTheContinuityDensityInsteadOfT
     makePeriodic(s, grid, {true, false});
 
     const Kernel W(KernelType::wendlandC2, 2, 1.3 * dx);
+    const double S = latticeKernelSum(W, dx);
     const auto rho = corrected(s, P, grid, "freeSurfaceReinitialisation");
     int surface = 0, bulk = 0;
     for (std::size_t i = 0; i < P.nFluid; ++i) {
@@ -331,17 +343,19 @@ TEST(FreeSurfaceReinitialisation, FreeSurfaceKeepsTheContinuityDensityInsteadOfT
             const double m = j < P.nFluid ? P.mass[j] : rho0 * P.mass[j] / P.rho[j];
             rhoSum += m * W.W(grid.separation(P.pos[i], P.pos[j]).norm());
         }
+        rhoSum /= S;
         const double expected = reinitialised(rhoSum, P.rho[i]);
-        EXPECT_NEAR(rho.at(P.id[i]), expected, roundoff * rho0) << "particle " << i;
+        const double got = rho.at(P.id[i]);
+        EXPECT_NEAR(got, expected, roundoff * rho0) << "particle " << i;
         if (P.pos[i][1] > (ny - 1) * dx) {   // the top row
             ++surface;
-            EXPECT_LT(rhoSum, 0.9 * rho0);   // the kernel is cut by about half
-            EXPECT_GT(rho.at(P.id[i]), rhoSum + 0.9 * (rhoStar - rhoSum));
-            EXPECT_GE(rho.at(P.id[i]), rho0);   // no expansion below rho0, so no tension at the surface
+            EXPECT_LT(rhoSum, 0.9 * rho0);   // the kernel is cut (rho_sum ~ 0.79 rho0 here)
+            // ~rho*: off by (rho* - rho_sum)(rho* - rho0) / rho* ~ 2e-4 rho0 only.
+            EXPECT_NEAR(got, rhoStar, 1e-3 * rho0);
         } else if (P.pos[i][1] > 3 * dx && P.pos[i][1] < (ny - 3) * dx) {   // full support, away from both
             ++bulk;
-            EXPECT_NEAR(rho.at(P.id[i]), rhoSum, roundoff * rho0);
-            EXPECT_GT(rhoSum, rhoStar);
+            EXPECT_NEAR(rhoSum, rho0, roundoff * rho0);
+            EXPECT_NEAR(got, rho0, roundoff * rho0);
         }
     }
     EXPECT_EQ(surface, nx);

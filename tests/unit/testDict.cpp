@@ -202,9 +202,15 @@ TEST_F(CaseDirectory, ValidFilesRead) {
 
 TEST_F(CaseDirectory, SphSchemesErrors) {
     EXPECT_EQ(schemesError(""), "system/sphSchemes:1: missing key 'interaction'");
+    // The full list of top-level keys: update it with every key added to system/sphSchemes.
     EXPECT_EQ(schemesError("interaction: { scheme: riemann }\nkernal: { type: wendlandC2 }\n"),
               "system/sphSchemes:2: key 'kernal': unknown key; valid keys: interaction, kernel, densityFilter, "
-              "freeSurfaceReinitialisation, timeStepping, pairGeometry, sortEvery");
+              "freeSurfaceReinitialisation, densitySummation, transportVelocity, divergenceCorrection, timeStepping, "
+              "pairGeometry, "
+              "sortEvery");
+    EXPECT_EQ(schemesError("interaction: { scheme: riemann }\ntimeStepping: { acousticCfl: 0.5 }\n"),
+              "system/sphSchemes:2: key 'timeStepping.acousticCfl': unknown key; valid keys: scheme, advectionCFL, "
+              "acousticCFL");
     EXPECT_EQ(schemesError("interaction: { scheme: godunov }\n"),
               "system/sphSchemes:1: key 'interaction.scheme': unknown type 'godunov'; valid types: riemann, weighted");
     EXPECT_EQ(schemesError("interaction: { scheme: riemann, alpha: 0.1 }\n"),

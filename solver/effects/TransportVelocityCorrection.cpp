@@ -1,0 +1,55 @@
+// Transport-velocity correction (Adami, Hu & Adams 2013, in the position form of Zhang et al.): once per
+// advection step every fluid particle is moved by  dr_i = -C h^2 sum_j 2 V_j grad_i W_ij,  away from where its
+// neighbours crowd. On a uniform lattice the sum vanishes; where a strain field lines particles up (the saddle
+// points of a Taylor-Green vortex) it keeps them spread, so the flow stays resolved. A free surface would be
+// pulled apart by it: it is for enclosed flows (sphSchemes transportVelocity: { coefficient: 0.2 }).
+#include "core/Simulation.hpp"
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
+#include <fmt/format.h>
+
+namespace sluice {
+
+template <int D> class TransportVelocityCorrection : public Effect<D> {
+public:
+    explicit TransportVelocityCorrection(const CaseSetup& s) : coefficient_(s.schemes.transportVelocity) {}
+    std::string name() const override { return "transportVelocityCorrection"; }
+    std::string parameters() const override { return fmt::format("coefficient = {}", coefficient_); }
+
+    void correctPosition(Simulation<D>& sim) override {
+        auto& P = sim.mutableParticles();
+        const auto& ns = sim.neighbours();
+        const auto& W = sim.kernel();
+        const double h = W.h();
+        shift_.resize(P.nFluid);
+        tbb::parallel_for(tbb::blocked_range<std::size_t>(0, P.nFluid), [&](const auto& range) {
+            for (std::size_t i = range.begin(); i != range.end(); ++i) {
+                Vec<D> sum = Vec<D>::Zero();
+                for (std::size_t k = ns.rowBegin(i); k < ns.rowEnd(i); ++k) {
+                    const std::uint32_t j = ns.neighbours()[k];
+                    const auto g = pairGeometry(ns.box().separation(P.pos[i], P.pos[j]), W);
+                    sum -= (2.0 * P.mass[j] / P.rho[j] * g.dW) * g.e;   // grad_i W_ij = -W'(r) e_ij
+                }
+                shift_[i] = coefficient_ * h * h * sum;
+            }
+        });
+        tbb::parallel_for(tbb::blocked_range<std::size_t>(0, P.nFluid), [&](const auto& range) {
+            for (std::size_t i = range.begin(); i != range.end(); ++i) P.pos[i] -= shift_[i];
+        });
+    }
+
+private:
+    double coefficient_;
+    std::vector<Vec<D>> shift_;
+};
+
+namespace {
+const RegisterEffect<TransportVelocityCorrection> registered{
+    "transportVelocityCorrection", "position shift away from crowded neighbours, for enclosed flows (sphSchemes "
+                                   "transportVelocity: { coefficient: C })",
+    [](const CaseSetup& s) { return s.schemes.transportVelocity > 0; }};
+}
+
+} // namespace sluice
