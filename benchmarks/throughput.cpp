@@ -1,6 +1,7 @@
 // Throughput of the time loop on the damBreak2D tutorial at a chosen size, in particle-steps per second
 // (fluid particles x acoustic steps / wall seconds of the loop). One run per process, so that peak_rss_mb is
-// this run's own. benchmarks/runThroughput runs the sizes and thread counts of the README.
+// this run's own; bytes_per_particle is the peak above the process's size before any particle was made, over
+// all particles (fluid and wall). benchmarks/runThroughput runs the sizes and thread counts of the README.
 #include "ParticleGenerator.hpp"
 #include "case/Arguments.hpp"
 #include "core/Simulation.hpp"
@@ -18,7 +19,16 @@
 namespace fs = std::filesystem;
 using namespace sluice;
 
+namespace {
+double peakRssMb() {
+    rusage usage{};
+    getrusage(RUSAGE_SELF, &usage);
+    return static_cast<double>(usage.ru_maxrss) / 1024.0;
+}
+} // namespace
+
 int main(int argc, char** argv) {
+    const double baselineMb = peakRssMb();   // the process with its libraries loaded, before any particle
     Arguments args("sluiceThroughput", "Times the damBreak2D time loop at about N fluid particles.",
                    {{"particles", "N", "fluid particles (default 80000)"},
                     {"threads", "T", "threads (default 2)"},
@@ -61,14 +71,12 @@ int main(int argc, char** argv) {
         while (sim.statistics().acousticSteps < steps) sim.advance(1e9);
         const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
-        rusage usage{};
-        getrusage(RUSAGE_SELF, &usage);
+        const double peakMb = peakRssMb();
         const long done = sim.statistics().acousticSteps;
         fmt::print("throughput case=damBreak2D particles={} threads={} steps={} seconds={:.3f} "
-                   "particle_steps_per_s={:.4g} peak_rss_mb={:.1f} solver_bytes_per_particle={:.0f}\n",
+                   "particle_steps_per_s={:.4g} peak_rss_mb={:.1f} bytes_per_particle={:.0f}\n",
                    nFluid, threads, done, seconds, static_cast<double>(nFluid) * static_cast<double>(done) / seconds,
-                   static_cast<double>(usage.ru_maxrss) / 1024.0,
-                   static_cast<double>(sim.memoryBytes()) / static_cast<double>(sim.particles().size()));
+                   peakMb, (peakMb - baselineMb) * 1024.0 * 1024.0 / static_cast<double>(sim.particles().size()));
         return 0;
     } catch (const std::exception& e) {
         fmt::print(stderr, "error: {}\n", e.what());

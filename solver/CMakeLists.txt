@@ -13,6 +13,7 @@ add_library(sluice SHARED
   effects/LaminarViscosity.cpp
   effects/Periodic.cpp
   effects/TransportVelocityCorrection.cpp
+  functions/Probes.cpp
   io/TimeDirectory.cpp
   neighbours/NeighbourSearch.cpp
   time/RunTime.cpp

@@ -1,6 +1,7 @@
 #include "app/RunCase.hpp"
 
 #include "core/Simulation.hpp"
+#include "functions/Probes.hpp"
 #include "io/TimeDirectory.hpp"
 #include "time/RunTime.hpp"
 
@@ -84,6 +85,7 @@ template <int D> int run(const fs::path& caseDir, const ControlDict& control, co
     setup.dx = start.info.spacing;
     if (!(setup.dx > 0)) throw CaseError(fmt::format("{}/time: key 'spacing': missing or not positive", startName));
     setup.hasWalls = start.particles.nWall() > 0;
+    setup.acousticStep = control.deltaT;
     if (start.particles.nFluid == 0) throw CaseError(fmt::format("{}: the case has no fluid particles", startName));
     for (std::size_t w = start.particles.nFluid; w < start.particles.size(); ++w)
         if (start.particles.body[w] < 0 || start.particles.body[w] >= static_cast<int>(setup.physics.walls.size()))
@@ -96,6 +98,8 @@ template <int D> int run(const fs::path& caseDir, const ControlDict& control, co
     const std::size_t nFluid = start.particles.nFluid, nWall = start.particles.nWall();
     Simulation<D> sim(setup, std::move(start.particles), grid, start.info.time, start.info.step);
     RunTime runTime(caseDir, control, sim.time(), sim.step());
+    std::vector<Probes<D>> probes;
+    for (const auto& [name, entry] : control.functions) probes.emplace_back(entry, name, caseDir, startName);
 
     fmt::print(log, "Case       : {}\nStart time : {} (directory {})\nThreads    : {}\n", fs::absolute(caseDir).string(),
                sim.time(), startName, threads);
@@ -105,6 +109,11 @@ template <int D> int run(const fs::path& caseDir, const ControlDict& control, co
                setup.physics.rho0, sim.eos().c0(), setup.physics.eos == EosType::linear ? "linear" : "Tait",
                sim.effects().empty() ? " none" : "");
     for (const auto& e : sim.effects()) fmt::print(log, "  {:<28} {}\n", e->name(), e->parameters());
+    for (const auto& [name, entry] : control.functions) fmt::print(log, "Function   : {} ({})\n", name, entry.template get<std::string>("type"));
+    for (auto& p : probes) p.execute(sim);
+    if (control.deltaT && *control.deltaT > sim.acousticLimit())
+        fmt::print(log, "warning: system/controlDict: deltaT {} is above the acoustic limit {:.3g} "
+                        "(acousticCFL h / (c0 + |v|max)); the run may go unstable\n", *control.deltaT, sim.acousticLimit());
     fmt::print(log, "\nStarting time loop\n");
     log.flush();
 
@@ -131,6 +140,7 @@ template <int D> int run(const fs::path& caseDir, const ControlDict& control, co
     int status = 0;
     while (!runTime.finished(sim.time())) {
         sim.advance(runTime.nextStop());
+        for (auto& p : probes) p.execute(sim);
         if (!sim.statistics().finite) {
             fmt::print(log, "error: the solution became non-finite (NaN or Inf) at time {} (step {}); the last "
                             "written time directory is intact\n", sim.time(), sim.step());

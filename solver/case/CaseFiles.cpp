@@ -133,7 +133,8 @@ SphSchemes SphSchemes::read(const fs::path& caseDir) {
 ControlDict ControlDict::read(const fs::path& caseDir) {
     const Dict d = Dict::read(caseDir / "system/controlDict", "system/controlDict");
     d.allowOnly({"application", "startFrom", "startTime", "stopAt", "endTime", "deltaT", "writeControl",
-                 "writeInterval", "purgeWrite", "writeFormat", "writePrecision", "runTimeModifiable", "logInterval"});
+                 "writeInterval", "purgeWrite", "writeFormat", "writePrecision", "runTimeModifiable", "logInterval",
+                 "functions"});
     ControlDict c;
     c.startFrom = d.choiceOr("startFrom", {"startTime", "latestTime"}, "latestTime") == "startTime"
                       ? StartFrom::startTime : StartFrom::latestTime;
@@ -162,6 +163,12 @@ ControlDict ControlDict::read(const fs::path& caseDir) {
         d.fail("writePrecision", fmt::format("must be between 1 and 17, got {}", c.writePrecision));
     c.runTimeModifiable = d.getOr<bool>("runTimeModifiable", true);
     c.logInterval = d.positiveOr("logInterval", 5.0);
+    const Dict functions = d.subOrEmpty("functions");
+    for (const auto& name : functions.keys()) {
+        const Dict entry = functions.sub(name);
+        entry.choice("type", {"probes"});
+        c.functions.emplace_back(name, entry);
+    }
     return c;
 }
 

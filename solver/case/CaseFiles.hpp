@@ -80,6 +80,7 @@ struct ControlDict {
     int writePrecision = 6;
     bool runTimeModifiable = true;
     double logInterval = 5.0;           // wall-clock seconds between progress lines
+    std::vector<std::pair<std::string, Dict>> functions;   // function objects run during the solve, by name
 
     static ControlDict read(const std::filesystem::path& caseDir);
 };

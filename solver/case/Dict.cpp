@@ -157,6 +157,25 @@ std::vector<std::string> Dict::names(const std::string& key) const {
     return out;
 }
 
+std::vector<std::vector<double>> Dict::pointList(const std::string& key, std::size_t count) const {
+    YAML::Node n = value(key);
+    const std::string example = count == 2 ? "[[0, 1], [2, 3]]" : "[[0, 1, 2], [3, 4, 5]]";
+    if (!n.IsSequence() || n.size() == 0) fail(key, fmt::format("expected a list of points, as {}", example));
+    std::vector<std::vector<double>> out;
+    for (const auto& point : n) {
+        std::vector<double> x;
+        try {
+            if (!point.IsSequence()) throw YAML::Exception(point.Mark(), "");
+            for (const auto& c : point) x.push_back(c.as<double>());
+        } catch (const YAML::Exception&) {
+            fail(key, fmt::format("expected a list of points, as {}", example));
+        }
+        if (x.size() != count) fail(key, fmt::format("a point has {} coordinates, expected {}", x.size(), count));
+        out.push_back(x);
+    }
+    return out;
+}
+
 std::string Dict::choice(const std::string& key, std::initializer_list<const char*> choices) const {
     const auto v = get<std::string>(key);
     for (const char* c : choices)

@@ -34,6 +34,8 @@ public:
     double positiveOr(const std::string& key, double fallback) const;
     std::vector<double> numbers(const std::string& key, std::size_t count) const;
     std::vector<std::string> names(const std::string& key) const;   // a list of names, as [x, y]
+    // A list of points of `count` coordinates each, as [[0, 1], [2, 3]].
+    std::vector<std::vector<double>> pointList(const std::string& key, std::size_t count) const;
     // A string that must be one of the given choices.
     std::string choice(const std::string& key, std::initializer_list<const char*> choices) const;
     std::string choiceOr(const std::string& key, std::initializer_list<const char*> choices,

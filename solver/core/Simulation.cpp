@@ -77,6 +77,10 @@ template <int D> double Simulation<D>::advectionStepSize() const {
 }
 
 template <int D> double Simulation<D>::acousticStepSize() const {
+    return setup_.acousticStep ? *setup_.acousticStep : acousticLimit();
+}
+
+template <int D> double Simulation<D>::acousticLimit() const {
     return setup_.schemes.acousticCFL * kernel_.h() / (eos_.c0() + stats_.maxSpeed);
 }
 

@@ -35,6 +35,7 @@ public:
     long step() const { return step_; }
     double lastAdvectionStep() const { return lastDt_; }
     const StepStatistics& statistics() const { return stats_; }
+    double acousticLimit() const;       // the acoustic CFL step at the current maximum speed
     const Particles<D>& particles() const { return particles_; }
     const Box<D>& grid() const { return grid_; }
     const std::vector<std::unique_ptr<Effect<D>>>& effects() const { return effects_; }

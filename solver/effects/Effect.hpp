@@ -6,6 +6,7 @@
 
 #include <functional>
 #include <limits>
+#include <optional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -19,6 +20,7 @@ struct CaseSetup {
     PhysicalProperties physics;
     SphSchemes schemes;
     double dx = 0;              // particle spacing
+    std::optional<double> acousticStep;   // controlDict deltaT: a fixed acoustic step instead of the CFL one
     bool hasWalls = false;
 };
 

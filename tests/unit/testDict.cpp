@@ -274,7 +274,9 @@ TEST_F(CaseDirectory, ControlDictErrors) {
     EXPECT_EQ(controlError("endTime: 1\nwriteInterval: 0.1\nendtime: 3\n"),
               "system/controlDict:3: key 'endtime': unknown key; valid keys: application, startFrom, startTime, "
               "stopAt, endTime, deltaT, writeControl, writeInterval, purgeWrite, writeFormat, writePrecision, "
-              "runTimeModifiable, logInterval");
+              "runTimeModifiable, logInterval, functions");
+    EXPECT_EQ(controlError("endTime: 1\nwriteInterval: 0.1\nfunctions:\n  P1: { type: probe }\n"),
+              "system/controlDict:4: key 'functions.P1.type': unknown type 'probe'; valid types: probes");
 }
 
 TEST_F(CaseDirectory, PhysicalPropertiesErrors) {

@@ -237,11 +237,13 @@ template <int D> GeneratedCase<D> generateParticles(const fs::path& caseDir) {
         for (const auto& x : P.pos) box.lo = box.lo.cwiseMin(x), box.hi = box.hi.cwiseMax(x);
         box.lo.array() -= dx;
         box.hi.array() += dx;
-        NeighbourSearch<D> search(box, 0.5 * dx);
+        // Cells of a quarter spacing would cost memory for nothing: search at 2 dx, test the distance.
+        NeighbourSearch<D> search(box, 2.0 * dx);
         search.build(P.pos, P.nFluid);
         for (std::size_t i = 0; i < P.nFluid; ++i)
-            if (search.rowEnd(i) > search.wallBegin(i))
-                dict.fail("regions", fmt::format("fluid particle at [{}] lies within dx/2 of a wall particle: "
+            for (std::size_t k = search.wallBegin(i); k < search.rowEnd(i); ++k)
+                if ((P.pos[i] - P.pos[search.neighbours()[k]]).norm() < 0.5 * dx)
+                    dict.fail("regions", fmt::format("fluid particle at [{}] lies within dx/2 of a wall particle: "
                                                  "fluid and wall regions overlap", fmt::join(P.pos[i], ", ")));
     }
     return out;
