@@ -9,6 +9,7 @@ add_executable(unitTests
   unit/testDensityFilter.cpp
   unit/testDict.cpp
   unit/testTimeDirectory.cpp
+  unit/testParticleGenerator.cpp
 )
 target_link_libraries(unitTests PRIVATE sluice sluiceParticleGenerator GTest::gtest_main)
 gtest_discover_tests(unitTests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)

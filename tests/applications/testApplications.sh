@@ -49,6 +49,13 @@ check "Allrun writes log.sluiceParticles and log.sluice" test -s "$tank/log.slui
 check "the log lists the effects that run" grep -q "gravity .*g = \[0, -1\]" "$tank/log.sluice"
 check "particles.pvd indexes every written time" \
     test "$(grep -c '<DataSet' "$tank/particles.pvd")" -eq "$(ls -d "$tank"/[0-9]* | wc -l)"
+pvdFilesExist() {
+    local f
+    for f in $(sed -n 's/.*file="\([^"]*\)".*/\1/p' "$tank/particles.pvd"); do
+        [ -s "$tank/$f" ] && grep -q 'Name="pressure"' "$tank/$f" && grep -q 'Name="velocity"' "$tank/$f" || return 1
+    done
+}
+check "every file the .pvd lists exists and holds pressure and velocity" pvdFilesExist
 (cd "$tank" && ./Allclean)
 check "Allclean removes the run's output" test ! -e "$tank/0" -a ! -e "$tank/particles.pvd" -a ! -e "$tank/log.sluice"
 
