@@ -164,7 +164,9 @@ template <int D> void NeighbourSearch<D>::sortByCell(Particles<D>& particles) {
     std::size_t f = 0, w = nFluid;
     for (std::uint32_t j : order_) perm[j < nFluid ? f++ : w++] = j;
     particles.forEachArray([&](auto& array) {
-        auto sorted = array;   // sorting happens every few hundred steps; a copy per array is cheap enough
+        // One scratch array per element type, passed along by swapping: no allocation once warm.
+        auto& sorted = std::get<std::decay_t<decltype(array)>>(reorderScratch_);
+        sorted.resize(n);
         tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n), [&](const auto& r) {
             for (std::size_t i = r.begin(); i != r.end(); ++i) sorted[i] = array[perm[i]];
         });
@@ -181,7 +183,9 @@ template <int D> std::size_t NeighbourSearch<D>::pairCount() const {
 template <int D> std::size_t NeighbourSearch<D>::memoryBytes() const {
     return list_.capacity() * sizeof(std::uint32_t) + cellStart_.capacity() * sizeof(std::uint32_t) +
            (order_.capacity() + permutation_.capacity() + fluidCount_.capacity() + wallCount_.capacity()) * 4 +
-           (rowStart_.capacity() + slotStart_.capacity()) * 8 + cellOfParticle_.capacity() * 4;
+           (rowStart_.capacity() + slotStart_.capacity()) * 8 + cellOfParticle_.capacity() * 4 +
+           std::get<0>(reorderScratch_).capacity() * sizeof(Vec<D>) + std::get<1>(reorderScratch_).capacity() * 8 +
+           std::get<2>(reorderScratch_).capacity() * 8 + std::get<3>(reorderScratch_).capacity() * 4;
 }
 
 template class NeighbourSearch<2>;

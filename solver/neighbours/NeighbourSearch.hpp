@@ -9,6 +9,7 @@
 
 #include <array>
 #include <cstdint>
+#include <tuple>
 #include <vector>
 
 namespace sluice {
@@ -69,6 +70,8 @@ private:
     std::vector<std::size_t> slotStart_;        // block b writes its rows into list_[slotStart_[b], slotStart_[b+1])
     std::vector<std::uint32_t> permutation_;
     tbb::enumerable_thread_specific<std::vector<std::uint32_t>> wallScratch_;
+    std::tuple<std::vector<Vec<D>>, std::vector<double>, std::vector<std::int64_t>, std::vector<std::int32_t>>
+        reorderScratch_;
 };
 
 } // namespace sluice

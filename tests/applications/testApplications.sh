@@ -59,4 +59,38 @@ check "every file the .pvd lists exists and holds pressure and velocity" pvdFile
 (cd "$tank" && ./Allclean)
 check "Allclean removes the run's output" test ! -e "$tank/0" -a ! -e "$tank/particles.pvd" -a ! -e "$tank/log.sluice"
 
+# A long run: SIGTERM writes the current time and stops; the .pvd stays valid.
+cp -r "$src/tutorials/hydrostaticTank2D" "$work/long"
+sed -i 's/^endTime:.*/endTime: 1000/; s/^writeInterval:.*/writeInterval: 0.5/' "$work/long/system/controlDict"
+"$bin/sluiceParticles" -case "$work/long" >/dev/null
+waitForTime() {   # waitForTime DIR NAME: up to 60 s for a time directory to appear
+    local k
+    for k in $(seq 600); do [ -d "$1/$2" ] && return 0; sleep 0.1; done
+    return 1
+}
+"$bin/sluice" -case "$work/long" >"$work/long/log" 2>&1 &
+pid=$!
+waitForTime "$work/long" 1
+kill -TERM $pid; wait $pid; rc=$?
+check "SIGTERM stops the run with status 143" test $rc -eq 143
+check "SIGTERM writes the current time" grep -q "Stopped by signal 15" "$work/long/log"
+last=$(ls "$work/long" | grep -E '^[0-9.]+$' | sort -g | tail -1)
+check "the time written at SIGTERM is in the .pvd" grep -q "file=\"$last/particles.vtp\"" "$work/long/particles.pvd"
+
+# runTimeModifiable: a new endTime in controlDict takes effect while running; purgeWrite keeps the last N.
+sed -i 's/^purgeWrite:.*//' "$work/long/system/controlDict"
+echo "purgeWrite: 2" >>"$work/long/system/controlDict"
+"$bin/sluice" -case "$work/long" >"$work/long/log" 2>&1 &
+pid=$!
+next=$(awk "BEGIN { print int($last) + 2 }")     # a write time (writeInterval 0.5) ahead of the restart
+stop=$(awk "BEGIN { print $next + 100 }")        # far ahead of where the run is when controlDict changes
+waitForTime "$work/long" "$next"
+sed -i "s/^endTime:.*/endTime: $stop/" "$work/long/system/controlDict"
+wait $pid; rc=$?
+check "a run whose endTime was edited while running ends there" test $rc -eq 0 -a -d "$work/long/$stop" \
+    -a "$(ls "$work/long" | grep -E '^[0-9.]+$' | sort -g | tail -1)" = "$stop"
+check "the log reports the re-read controlDict" grep -q "re-read system/controlDict" "$work/long/log"
+check "purgeWrite 2 keeps the start time and the last two written times" \
+    test "$(ls "$work/long" | grep -cE '^[0-9.]+$')" -eq 3
+
 [ $fails -eq 0 ] || { echo "$fails check(s) failed"; exit 1; }
