@@ -48,7 +48,7 @@ int main(int argc, char** argv) {
         fs::copy(tutorial / "constant", dir / "constant");
         const double dx = std::sqrt(0.72 / target);
         std::ifstream in(tutorial / "system/particleDict");
-        std::string text((std::istreambuf_iterator<char>(in)), {}), line;
+        std::string text((std::istreambuf_iterator<char>(in)), {});
         const auto at = text.find("\ndx:");
         text.replace(at + 1, text.find('\n', at + 1) - at - 1, fmt::format("dx: {}", dx));
         std::ofstream(dir / "system/particleDict") << text;
@@ -56,8 +56,16 @@ int main(int argc, char** argv) {
         CaseSetup setup;
         setup.physics = PhysicalProperties::read(dir);
         setup.schemes = SphSchemes::read(dir);
-        auto generated = generateParticles<2>(dir);
-        fs::remove_all(dir);
+        auto generated = [&] {
+            try {
+                auto g = generateParticles<2>(dir);
+                fs::remove_all(dir);
+                return g;
+            } catch (...) {
+                fs::remove_all(dir);
+                throw;
+            }
+        }();
         setup.dx = generated.dx;
         setup.hasWalls = generated.particles.nWall() > 0;
         const std::size_t nFluid = generated.particles.nFluid;
@@ -65,12 +73,16 @@ int main(int argc, char** argv) {
         grid.lo = generated.particles.pos[0];
         grid.hi = grid.lo;
         for (const auto& x : generated.particles.pos) grid.lo = grid.lo.cwiseMin(x), grid.hi = grid.hi.cwiseMax(x);
+        const double support = 2.0 * setup.schemes.hOverDx * setup.dx;   // the margin the solver gives its grid
+        grid.lo.array() -= support;
+        grid.hi.array() += support;
         Simulation<2> sim(setup, std::move(generated.particles), grid, 0.0, 0);
 
         const auto start = std::chrono::steady_clock::now();
-        while (sim.statistics().acousticSteps < steps) sim.advance(1e9);
+        while (sim.statistics().acousticSteps < steps && sim.statistics().finite) sim.advance(1e9);
         const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
+        if (!sim.statistics().finite) throw std::runtime_error("the solution became non-finite");
         const double peakMb = peakRssMb();
         const long done = sim.statistics().acousticSteps;
         fmt::print("throughput case=damBreak2D particles={} threads={} steps={} seconds={:.3f} "

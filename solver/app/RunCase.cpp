@@ -13,6 +13,7 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <deque>
 #include <ostream>
 
 #ifndef SLUICE_VERSION
@@ -94,9 +95,19 @@ template <int D> int run(const fs::path& caseDir, const ControlDict& control, co
                                         startName, start.particles.id[w], start.particles.body[w], setup.physics.walls.size()));
 
     const double support = setup.schemes.hOverDx * setup.dx * 2.0;
-    const Box<D> grid = start.grid ? *start.grid : defaultGrid(setup.physics, start.particles, support);
+    // A domain in physicalProperties is the grid; otherwise the grid the run started with, kept in every time
+    // directory, so that a restart bins the particles as the straight run did.
+    const Box<D> grid = setup.physics.domainMin || !start.grid ? defaultGrid(setup.physics, start.particles, support)
+                                                             : *start.grid;
     const std::size_t nFluid = start.particles.nFluid, nWall = start.particles.nWall();
-    Simulation<D> sim(setup, std::move(start.particles), grid, start.info.time, start.info.step);
+    auto simulation = [&] {
+        try {
+            return Simulation<D>(setup, std::move(start.particles), grid, start.info.time, start.info.step);
+        } catch (const std::invalid_argument& e) {   // a grid the neighbour search cannot build
+            throw CaseError(fmt::format("constant/physicalProperties: key 'domain': {}", e.what()));
+        }
+    };
+    Simulation<D> sim = simulation();
     RunTime runTime(caseDir, control, sim.time(), sim.step());
     std::vector<Probes<D>> probes;
     for (const auto& [name, entry] : control.functions) probes.emplace_back(entry, name, caseDir, startName);
@@ -117,19 +128,26 @@ template <int D> int run(const fs::path& caseDir, const ControlDict& control, co
     fmt::print(log, "\nStarting time loop\n");
     log.flush();
 
+    std::deque<std::string> written;   // the times this run wrote, oldest first: purgeWrite removes only these
     auto write = [&] {
         TimeState<D> out{{sim.time(), sim.step(), sim.lastAdvectionStep(), setup.dx}, sim.particles(), sim.grid()};
-        const std::string name = timeName(sim.time(), runTime.control().writePrecision);
+        // Two times that round to one name would overwrite each other: add digits, as OpenFOAM does.
+        int precision = runTime.control().writePrecision;
+        std::string name = timeName(sim.time(), precision);
+        while (precision < 17 && (name == startName || (!written.empty() && name == written.back())))
+            name = timeName(sim.time(), ++precision);
+        if (precision != runTime.control().writePrecision)
+            fmt::print(log, "warning: writePrecision {} cannot tell time {} from the previous one; wrote it as {}\n",
+                       runTime.control().writePrecision, sim.time(), name);
         writeTimeDirectory(caseDir, name, out);
+        written.push_back(name);
+        const auto keep = static_cast<std::size_t>(runTime.control().purgeWrite);
+        while (keep > 0 && written.size() > keep) {
+            fs::remove_all(caseDir / written.front());
+            written.pop_front();
+        }
         writeSeries(caseDir);
         fmt::print(log, "Writing time {} (step {})\n", name, sim.step());
-        const int keep = runTime.control().purgeWrite;
-        if (keep > 0) {
-            auto times = listTimes(caseDir);
-            std::erase_if(times, [&](const auto& t) { return t.second == startName; });
-            for (std::size_t k = 0; k + keep < times.size(); ++k) fs::remove_all(caseDir / times[k].second);
-            writeSeries(caseDir);
-        }
     };
 
     using clock = std::chrono::steady_clock;
@@ -137,7 +155,6 @@ template <int D> int run(const fs::path& caseDir, const ControlDict& control, co
     auto lastLog = wallStart;
     const double t0 = sim.time();
     const long acoustic0 = sim.statistics().acousticSteps;
-    int status = 0;
     while (!runTime.finished(sim.time())) {
         sim.advance(runTime.nextStop());
         for (auto& p : probes) p.execute(sim);
@@ -175,7 +192,7 @@ template <int D> int run(const fs::path& caseDir, const ControlDict& control, co
     const long steps = sim.statistics().acousticSteps - acoustic0;
     fmt::print(log, "End: time {}, {} advection steps, {} acoustic steps, {} wall, {:.3g} particle-steps/s\n", sim.time(),
                sim.step(), steps, duration(wall), static_cast<double>(nFluid) * static_cast<double>(steps) / std::max(wall, 1e-9));
-    return status;
+    return 0;
 }
 
 } // namespace

@@ -1,7 +1,6 @@
 // sluice: runs the case in the current directory (or -case DIR) from its start time to endTime.
 #include "app/RunCase.hpp"
 #include "case/Arguments.hpp"
-#include "case/CaseError.hpp"
 #include "effects/Effect.hpp"
 
 #include <fmt/format.h>
@@ -26,11 +25,7 @@ int main(int argc, char** argv) {
         std::signal(SIGINT, sluice::requestStop);
         std::signal(SIGTERM, sluice::requestStop);
         return sluice::runCase(args.get("case", "."), {args.getInt("threads", 0)}, std::cout);
-    } catch (const sluice::CaseError& e) {
-        fmt::print(stderr, "error: {}\n", e.what());
-    } catch (const std::invalid_argument& e) {
-        fmt::print(stderr, "error: {}\n", e.what());
-    } catch (const std::exception& e) {
+    } catch (const std::exception& e) {   // case errors, bad options, failed writes: one line each
         fmt::print(stderr, "error: {}\n", e.what());
     }
     return 1;

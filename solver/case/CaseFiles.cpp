@@ -1,6 +1,11 @@
 #include "case/CaseFiles.hpp"
 
+#include "effects/Effect.hpp"
+
 #include <fmt/format.h>
+#include <fmt/ranges.h>
+
+#include <cmath>
 
 namespace sluice {
 
@@ -73,6 +78,10 @@ PhysicalProperties PhysicalProperties::read(const fs::path& caseDir) {
         if (!pp.domainMin) d.fail("periodic", "periodic axes need 'domain: { min: [...], max: [...] }'");
     }
     if (d.has("effects")) pp.effects = d.names("effects");
+    for (const auto& name : pp.effects)
+        if (!EffectRegistry::find(name))
+            d.fail("effects", fmt::format("unknown effect '{}'; valid effects: {}", name,
+                                          fmt::join(EffectRegistry::names(), ", ")));
     return pp;
 }
 
@@ -155,6 +164,8 @@ ControlDict ControlDict::read(const fs::path& caseDir) {
     c.writeControl = wc == "timeStep" ? WriteControl::timeStep : wc == "clockTime" ? WriteControl::clockTime
                                                                                    : WriteControl::adjustableRunTime;
     c.writeInterval = d.positive("writeInterval");
+    if (c.writeControl == WriteControl::timeStep && c.writeInterval != std::floor(c.writeInterval))
+        d.fail("writeInterval", fmt::format("writeControl timeStep needs a whole number of steps, got {}", c.writeInterval));
     c.purgeWrite = d.getOr<int>("purgeWrite", 0);
     if (c.purgeWrite < 0) d.fail("purgeWrite", fmt::format("must not be negative, got {}", c.purgeWrite));
     if (d.has("writeFormat")) d.choice("writeFormat", {"binary"});

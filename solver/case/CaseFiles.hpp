@@ -54,7 +54,7 @@ struct SphSchemes {
     bool freeSurfaceReinitialisation = false;
     bool densitySummation = false;
     bool divergenceCorrection = false;  // continuity with the corrected kernel gradient B_i grad W
-    double transportVelocity = 0;       // coefficient of the transport-velocity correction (0: off)      // rho = summation density every advection step (no free surface)
+    double transportVelocity = 0;       // coefficient of the transport-velocity correction (0: off)
     double advectionCFL = 0.25, acousticCFL = 0.6;
     bool dualCriteria = true;           // false: one acoustic step per advection step
     GeometryMode geometry = GeometryMode::frozen;

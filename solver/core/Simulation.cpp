@@ -137,6 +137,8 @@ template <int D> void Simulation<D>::advance(double tStop) {
     const double dtAd = std::min(advectionStepSize(), tStop - time_);
     refreshNeighbours();
     for (auto& e : effects_) e->correctDensity(*this);
+    // The position corrections move particles by a small fraction of dx after the lists are built; the pairs
+    // they bring into the support enter at the support's edge, where W' = 0, and are picked up next step.
     for (auto& e : effects_) e->correctPosition(*this);
     freezeGeometry();
     forEach(particles_.nFluid, [&](std::size_t i) { accPrior_[i].setZero(); });
@@ -151,7 +153,7 @@ template <int D> void Simulation<D>::advance(double tStop) {
         t = t + dt >= tEnd ? tEnd : t + dt;
         if (!stats_.finite) break;
     }
-    time_ = tEnd;
+    time_ = stats_.finite ? tEnd : t;
     lastDt_ = dtAd;
     ++step_;
 }
@@ -167,7 +169,7 @@ template <int D> void Simulation<D>::acousticStep(double dt) {
 template <int D> template <class Geometry> void Simulation<D>::acousticStep(double dt, const Geometry& geometry) {
     auto& P = particles_;
     const std::size_t n = P.nFluid;
-    const PairInputs<D> in{P, volume_.data(), accPrior_, neighbours_, kernel_, eos_,
+    const PairInputs<D> in{P, volume_.data(), accPrior_, neighbours_, eos_,
                            setup_.schemes.divergenceCorrection ? correction_.data() : nullptr};
 
     forEach(n, [&](std::size_t i) {
@@ -191,6 +193,7 @@ template <int D> template <class Geometry> void Simulation<D>::acousticStep(doub
 
     const auto [vmax, finite] = maxOf(n, [&](std::size_t i) {
         P.rho[i] += 0.5 * dt * P.drho[i];
+        P.p[i] = eos_.pressure(P.rho[i]);     // written and probed with the density it belongs to
         volume_[i] = P.mass[i] / P.rho[i];
         return std::isfinite(P.rho[i]) ? P.vel[i].norm() : P.rho[i];
     });
@@ -211,7 +214,7 @@ template <int D> std::size_t Simulation<D>::memoryBytes() const {
     const std::size_t perParticle = 3 * sizeof(Vec<D>) + 4 * sizeof(double) + 8 + 4;
     return particles_.size() * perParticle + neighbours_.memoryBytes() +
            (accPrior_.capacity() + posAtBuild_.capacity()) * sizeof(Vec<D>) +
-           pairCache_.capacity() * sizeof(CompactGeometry<D>) + (scratch_.capacity() + volume_.capacity()) * sizeof(double);
+           pairCache_.capacity() * sizeof(CompactGeometry<D>) + correction_.capacity() * sizeof(correction_[0]) + (scratch_.capacity() + volume_.capacity()) * sizeof(double);
 }
 
 template class Simulation<2>;

@@ -50,7 +50,8 @@ class EffectRegistry {
 public:
     static std::vector<EffectType>& types();                // in registration order, sorted by name on listing
     static const EffectType* find(const std::string& name);
-    // The effects a case calls for; an unknown name in `effects` is a CaseError listing the known ones.
+    static std::vector<std::string> names();                // sorted
+    // The effects a case calls for (PhysicalProperties::read has checked the names in `effects`).
     template <int D> static std::vector<std::unique_ptr<Effect<D>>> build(const CaseSetup& setup);
 };
 

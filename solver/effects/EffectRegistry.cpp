@@ -11,6 +11,13 @@ std::vector<EffectType>& EffectRegistry::types() {
     return all;
 }
 
+std::vector<std::string> EffectRegistry::names() {
+    std::vector<std::string> out;
+    for (const auto& t : types()) out.push_back(t.name);
+    std::sort(out.begin(), out.end());
+    return out;
+}
+
 const EffectType* EffectRegistry::find(const std::string& name) {
     for (const auto& t : types())
         if (t.name == name) return &t;
@@ -18,14 +25,6 @@ const EffectType* EffectRegistry::find(const std::string& name) {
 }
 
 template <int D> std::vector<std::unique_ptr<Effect<D>>> EffectRegistry::build(const CaseSetup& setup) {
-    for (const auto& name : setup.physics.effects)
-        if (!find(name)) {
-            std::vector<std::string> names;
-            for (const auto& t : types()) names.push_back(t.name);
-            std::sort(names.begin(), names.end());
-            throw CaseError(fmt::format("constant/physicalProperties: key 'effects': unknown effect '{}'; valid "
-                                        "effects: {}", name, fmt::join(names, ", ")));
-        }
     // Registration order depends on static initialisation; sorting by name makes the order of effects fixed.
     std::vector<const EffectType*> sorted;
     for (const auto& t : types()) sorted.push_back(&t);

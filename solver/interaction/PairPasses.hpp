@@ -1,8 +1,9 @@
 #pragma once
 // The fused pair loops of one acoustic sub-step: the momentum pass (pair pressure, with the prior acceleration)
-// and the continuity pass. Templated on the scheme and on periodicity, so that the loop body holds no virtual
-// call and no test of a setting. Each fluid particle gathers from its neighbours (no write to j): the passes are
-// parallel without atomics and give the same sums whatever the thread count.
+// and the continuity pass. Templated on the scheme and on where the pair geometry comes from, so that the loop
+// body holds no virtual call; the settings it still tests (EOS type, limiter) are the same for every pair of a
+// run, so their branches are predicted. Each fluid particle gathers from its neighbours (no write to j): the
+// passes are parallel without atomics and give the same sums whatever the thread count.
 #include "core/Particles.hpp"
 #include "eos/EquationOfState.hpp"
 #include "interaction/Schemes.hpp"
@@ -18,7 +19,6 @@ template <int D> struct PairInputs {
     const double* volume;                   // m / rho of every particle, kept current by the integrator
     const std::vector<Vec<D>>& accPrior;
     const NeighbourSearch<D>& neighbours;
-    const Kernel& kernel;
     const EquationOfState& eos;
     const Eigen::Matrix<double, D, D>* correction = nullptr;   // divergence correction B_i, when enabled
 };

@@ -304,6 +304,7 @@ template <int D> Particles<D> readParticles(const ParticleFile& file, std::size_
 
 template <int D> std::string timeText(const std::string& name, const TimeState<D>& state) {
     std::string text = fmt::format("# {}/time: time metadata of a written time\n", name);
+    text += fmt::format("dimension: {}\n", D);
     text += fmt::format("time: {}\nstep: {}\ndeltaT: {}\nspacing: {}\nnFluid: {}\nnWall: {}\n",
                         yamlNumber(state.info.time), state.info.step, yamlNumber(state.info.deltaT),
                         yamlNumber(state.info.spacing), state.particles.nFluid,
@@ -390,7 +391,11 @@ template <int D> TimeState<D> readTimeDirectory(const fs::path& dir) {
 
     const fs::path timeFile = dir / "time";
     const Dict dict = Dict::read(timeFile, timeFile.string());
-    dict.allowOnly({"time", "step", "deltaT", "spacing", "nFluid", "nWall", "gridMin", "gridMax", "periodic"});
+    dict.allowOnly({"dimension", "time", "step", "deltaT", "spacing", "nFluid", "nWall", "gridMin", "gridMax",
+                    "periodic"});
+    if (dict.has("dimension") && dict.get<int>("dimension") != D)
+        dict.fail("dimension", fmt::format("these particles are {}-D, but constant/physicalProperties says {}-D",
+                                           dict.get<int>("dimension"), D));
     state.info.time = dict.get<double>("time");
     state.info.step = dict.get<long>("step");
     state.info.deltaT = dict.get<double>("deltaT");

@@ -51,8 +51,8 @@ public:
     }
 
     // The first moment of the gradient over a full lattice of spacing dx, -dx^d sum_j x_j^2 / r_j W'(r_j): the
-    // discrete counterpart of the identity sum_j V_j (x_j - x_i) grad W = -1. At h = 1.3 dx it is 0.974 for
-    // Wendland C2 (2-D): a pressure gradient 2.6 % short, and a hydrostatic pressure 2.6 % high.
+    // discrete counterpart of the identity sum_j V_j (x_i - x_j) (x) grad_i W_ij = I. At h = 1.3 dx it is 0.974
+    // for Wendland C2 (2-D): a pressure gradient 2.6 % short, so still water settles some 3 % above hydrostatic.
     double latticeGradientMoment(int dimension, double dx) const {
         const int n = static_cast<int>(std::ceil(support() / dx));
         double sum = 0;

@@ -9,12 +9,13 @@ namespace sluice {
 namespace fs = std::filesystem;
 
 namespace {
-// Times closer than this fraction of a write interval are the same time (round-off of summed steps).
+// Times closer than this fraction of a write interval (or of endTime) are the same time: round-off of summed
+// steps.
 constexpr double timeTolerance = 1e-9;
 }
 
 RunTime::RunTime(fs::path caseDir, ControlDict control, double startTime, long startStep) :
-    caseDir_(std::move(caseDir)), control_(control), startTime_(startTime), lastWriteStep_(startStep),
+    caseDir_(std::move(caseDir)), control_(control), lastWriteStep_(startStep),
     lastWriteClock_(std::chrono::steady_clock::now()) {
     std::error_code ec;
     controlStamp_ = fs::last_write_time(caseDir_ / "system/controlDict", ec);
@@ -54,7 +55,8 @@ bool RunTime::writeTime(double time, long step) {
 }
 
 bool RunTime::finished(double time) const {
-    return time >= control_.endTime - timeTolerance * control_.writeInterval;
+    // Relative to endTime: writeInterval is a step count or wall seconds under the other writeControls.
+    return time >= control_.endTime - timeTolerance * std::abs(control_.endTime);
 }
 
 std::string RunTime::reread(double time) {

@@ -27,9 +27,8 @@ private:
 
     std::filesystem::path caseDir_;
     ControlDict control_;
-    double startTime_;
     long lastWriteStep_;
-    long writeIndex_ = 0;                // adjustableRunTime: writes happen at startTime + k writeInterval
+    long writeIndex_ = 0;                // adjustableRunTime: writes happen at k writeInterval
     std::chrono::steady_clock::time_point lastWriteClock_;
     std::filesystem::file_time_type controlStamp_;
 };

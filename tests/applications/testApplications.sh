@@ -13,8 +13,8 @@ work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 
 "$bin/sluice" -help >"$work/help" 2>&1
-check "sluice -help documents -case, -threads, -listEffects" \
-    grep -q -- "-case DIR" "$work/help" && grep -q -- "-threads N" "$work/help" && grep -q -- "-listEffects" "$work/help"
+documentsOptions() { grep -q -- "-case DIR" "$work/help" && grep -q -- "-threads N" "$work/help" && grep -q -- "-listEffects" "$work/help"; }
+check "sluice -help documents -case, -threads, -listEffects" documentsOptions
 "$bin/sluice" -listEffects >"$work/effects"
 for e in gravity laminarViscosity fixedWalls periodic densityFilter freeSurfaceReinitialisation; do
     check "-listEffects lists $e" grep -q "^$e " "$work/effects"
@@ -90,7 +90,7 @@ wait $pid; rc=$?
 check "a run whose endTime was edited while running ends there" test $rc -eq 0 -a -d "$work/long/$stop" \
     -a "$(ls "$work/long" | grep -E '^[0-9.]+$' | sort -g | tail -1)" = "$stop"
 check "the log reports the re-read controlDict" grep -q "re-read system/controlDict" "$work/long/log"
-check "purgeWrite 2 keeps the start time and the last two written times" \
-    test "$(ls "$work/long" | grep -cE '^[0-9.]+$')" -eq 3
+check "purgeWrite 2 keeps the last two times this run wrote, and every earlier one" \
+    test "$(ls "$work/long" | grep -E '^[0-9.]+$' | awk -v t="$last" '$1 > t' | wc -l)" -eq 2 -a -d "$work/long/0"
 
 [ $fails -eq 0 ] || { echo "$fails check(s) failed"; exit 1; }

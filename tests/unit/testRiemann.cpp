@@ -63,7 +63,7 @@ template <class Scheme> void expectMomentumConserved(const Scheme& scheme) {
     const std::vector<Vec<D>> accPrior(P.size(), Vec<D>::Zero());
     std::vector<double> volume(P.size());
     for (std::size_t i = 0; i < P.size(); ++i) volume[i] = P.mass[i] / P.rho[i];
-    const PairInputs<D> in{P, volume.data(), accPrior, search, W, eos};
+    const PairInputs<D> in{P, volume.data(), accPrior, search, eos};
     const LiveGeometry<D, false> geometry{P.pos.data(), &box, &W};
     Vec<D> total = Vec<D>::Zero(), scale = Vec<D>::Zero();
     for (std::size_t i = 0; i < P.size(); ++i) {

@@ -95,7 +95,6 @@ int caseDimension(const fs::path& caseDir) { return PhysicalProperties::read(cas
 
 template <int D> GeneratedCase<D> generateParticles(const fs::path& caseDir) {
     const PhysicalProperties physics = PhysicalProperties::read(caseDir);
-    if (physics.dimension != D) throw CaseError("constant/physicalProperties: key 'dimension': does not match");
     const Dict dict = Dict::read(caseDir / "system/particleDict", "system/particleDict");
     dict.allowOnly({"dx", "regions"});
     const double dx = dict.positive("dx");
@@ -229,8 +228,9 @@ template <int D> GeneratedCase<D> generateParticles(const fs::path& caseDir) {
     }
     for (std::size_t i = 0; i < P.size(); ++i) P.id[i] = static_cast<std::int64_t>(i);
 
-    // Fluid and wall particles closer than half a spacing would start with an enormous pressure.
-    if (P.nWall() > 0) {
+    // Particles closer than half a spacing (overlapping regions) would start with an enormous pressure, or at
+    // one point, where the pair direction is undefined.
+    {
         Box<D> box;
         box.lo = P.pos[0];
         box.hi = P.pos[0];
@@ -241,10 +241,12 @@ template <int D> GeneratedCase<D> generateParticles(const fs::path& caseDir) {
         NeighbourSearch<D> search(box, 2.0 * dx);
         search.build(P.pos, P.nFluid);
         for (std::size_t i = 0; i < P.nFluid; ++i)
-            for (std::size_t k = search.wallBegin(i); k < search.rowEnd(i); ++k)
+            for (std::size_t k = search.rowBegin(i); k < search.rowEnd(i); ++k)
                 if ((P.pos[i] - P.pos[search.neighbours()[k]]).norm() < 0.5 * dx)
-                    dict.fail("regions", fmt::format("fluid particle at [{}] lies within dx/2 of a wall particle: "
-                                                 "fluid and wall regions overlap", fmt::join(P.pos[i], ", ")));
+                    dict.fail("regions", fmt::format("fluid particle at [{}] lies within dx/2 of a {} particle: "
+                                                     "{} regions overlap", fmt::join(P.pos[i], ", "),
+                                                     k < search.wallBegin(i) ? "fluid" : "wall",
+                                                     k < search.wallBegin(i) ? "fluid" : "fluid and wall"));
     }
     return out;
 }
