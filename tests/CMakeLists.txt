@@ -29,3 +29,15 @@ gtest_discover_tests(physicsTests PROPERTIES LABELS physics DISCOVERY_TIMEOUT 60
 add_test(NAME applications COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/applications/testApplications.sh
          $<TARGET_FILE_DIR:sluiceSolver> ${PROJECT_SOURCE_DIR})
 set_tests_properties(applications PROPERTIES LABELS applications)
+
+# Fuzzing of the case-dictionary readers: a deterministic mutation loop seeded with every tutorial's dictionaries
+# and tests/fuzz/corpus/. fuzzTests is CI's short pass; caseFuzzer the long run (caseFuzzer -executions N -seed S).
+find_package(Threads REQUIRED)
+add_library(sluiceCaseFuzz STATIC fuzz/CaseFuzz.cpp)
+target_link_libraries(sluiceCaseFuzz PUBLIC sluice Threads::Threads)
+target_compile_definitions(sluiceCaseFuzz PRIVATE SLUICE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_executable(fuzzTests fuzz/testCaseFuzz.cpp)
+target_link_libraries(fuzzTests PRIVATE sluiceCaseFuzz sluice sluiceParticleGenerator GTest::gtest_main)
+gtest_discover_tests(fuzzTests PROPERTIES LABELS fuzz DISCOVERY_TIMEOUT 60)
+add_executable(caseFuzzer fuzz/caseFuzzer.cpp)
+target_link_libraries(caseFuzzer PRIVATE sluiceCaseFuzz)

@@ -1,1 +1,2 @@
 add_subdirectory(sluiceParticles)
+add_subdirectory(sluiceListTimes)

@@ -6,6 +6,7 @@
 #include "time/RunTime.hpp"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 #include <fmt/ostream.h>
 #include <tbb/global_control.h>
 #include <tbb/info.h>
@@ -35,16 +36,64 @@ std::string duration(double seconds) {
     return fmt::format("{}s", s);
 }
 
+// "file:line: key 'k'" of a controlDict key, for errors found after reading.
+std::string controlKey(const fs::path& caseDir, const std::string& key) {
+    return Dict::read(caseDir / "system/controlDict", "system/controlDict").where(key);
+}
+
+// The time directory to start from. Starting from a time with later times on disk would overwrite them one by
+// one as the run passes them: the user may mean to continue (latestTime) or to redo; refuse rather than guess.
 std::string startDirectory(const fs::path& caseDir, const ControlDict& control) {
     const auto times = listTimes(caseDir);
     if (times.empty())
         throw CaseError(fmt::format("{}: no time directory to start from (run sluiceParticles to write 0/)",
                                     caseDir.string()));
     if (control.startFrom == StartFrom::latestTime) return times.back().second;
-    for (const auto& [t, name] : times)
-        if (std::abs(t - control.startTime) <= 1e-12 * std::max(1.0, std::abs(t))) return name;
-    throw CaseError(fmt::format("system/controlDict: key 'startTime': no time directory {} in {}", control.startTime,
+    for (std::size_t k = 0; k < times.size(); ++k) {
+        if (std::abs(times[k].first - control.startTime) > 1e-12 * std::max(1.0, std::abs(times[k].first))) continue;
+        if (k + 1 < times.size())
+            throw CaseError(fmt::format("{}: starting from time {} would overwrite the later time{} {} in {}; "
+                                        "continue with 'startFrom: latestTime', or remove them first (sluiceListTimes "
+                                        "-rmAfter {})", controlKey(caseDir, "startTime"), times[k].second,
+                                        k + 2 == times.size() ? "" : "s",
+                                        k + 2 == times.size() ? times.back().second
+                                                              : times[k + 1].second + " .. " + times.back().second,
+                                        caseDir.string(), times[k].second));
+        return times[k].second;
+    }
+    throw CaseError(fmt::format("{}: no time directory {} in {}", controlKey(caseDir, "startTime"), control.startTime,
                                 caseDir.string()));
+}
+
+// Checks of the particles against the case before any work: particles inside the domain, and the speed of
+// sound against the speed the flow can reach (weak compressibility needs Mach <= 0.1: density errors ~ Ma^2).
+template <int D>
+void checkParticles(const CaseSetup& setup, const Particles<D>& P, const std::string& startName, std::ostream& log) {
+    const auto& physics = setup.physics;
+    if (physics.domainMin)
+        for (std::size_t i = 0; i < P.size(); ++i)
+            for (int k = 0; k < D; ++k)
+                if (P.pos[i][k] < (*physics.domainMin)[k] || P.pos[i][k] > (*physics.domainMax)[k])
+                    throw CaseError(fmt::format("{}/particles.vtp: particle {} at [{}] lies outside the domain of "
+                                                "constant/physicalProperties ({} in [{}, {}])", startName, P.id[i],
+                                                fmt::join(P.pos[i], ", "), "xyz"[k], (*physics.domainMin)[k],
+                                                (*physics.domainMax)[k]));
+    // The expected speed: the fluid's Umax where the case states it, else the speed of a column falling its own
+    // height, sqrt(2 g H); and at least the fastest initial speed.
+    Vec<D> g;
+    for (int k = 0; k < D; ++k) g[k] = physics.gravity[k];
+    double lo = 0, hi = 0, vmax = 0;
+    if (g.norm() > 0) {
+        const Vec<D> up = -g.normalized();
+        lo = hi = up.dot(P.pos[0]);
+        for (std::size_t i = 0; i < P.nFluid; ++i) lo = std::min(lo, up.dot(P.pos[i])), hi = std::max(hi, up.dot(P.pos[i]));
+    }
+    for (std::size_t i = 0; i < P.nFluid; ++i) vmax = std::max(vmax, P.vel[i].norm());
+    const double expected = std::max(physics.Umax ? *physics.Umax : std::sqrt(2.0 * g.norm() * (hi - lo)), vmax);
+    if (physics.soundSpeed() < 10.0 * expected)
+        fmt::print(log, "warning: constant/physicalProperties: c0 = {:.4g} m/s is less than 10 times the speed the "
+                        "flow can reach, {:.4g} m/s (Mach {:.2f} > 0.1: density errors above 1 %)\n",
+                   physics.soundSpeed(), expected, expected / physics.soundSpeed());
 }
 
 template <int D> Box<D> defaultGrid(const PhysicalProperties& physics, const Particles<D>& P, double support) {
@@ -94,6 +143,7 @@ template <int D> int run(const fs::path& caseDir, const ControlDict& control, co
                                         "constant/physicalProperties lists {} wall(s)",
                                         startName, start.particles.id[w], start.particles.body[w], setup.physics.walls.size()));
 
+    checkParticles(setup, start.particles, startName, log);
     const double support = setup.schemes.hOverDx * setup.dx * 2.0;
     // A domain in physicalProperties is the grid; otherwise the grid the run started with, kept in every time
     // directory, so that a restart bins the particles as the straight run did.
@@ -108,6 +158,10 @@ template <int D> int run(const fs::path& caseDir, const ControlDict& control, co
         }
     };
     Simulation<D> sim = simulation();
+    if (control.deltaT && *control.deltaT > sim.acousticLimit())
+        throw CaseError(fmt::format("{}: {} s is above the acoustic stability limit {:.4g} s (acousticCFL h / (c0 + "
+                                    "|v|max)); use a smaller step or 'deltaT: auto'", controlKey(caseDir, "deltaT"),
+                                    *control.deltaT, sim.acousticLimit()));
     RunTime runTime(caseDir, control, sim.time(), sim.step());
     std::vector<Probes<D>> probes;
     for (const auto& [name, entry] : control.functions) probes.emplace_back(entry, name, caseDir, startName);
@@ -122,9 +176,6 @@ template <int D> int run(const fs::path& caseDir, const ControlDict& control, co
     for (const auto& e : sim.effects()) fmt::print(log, "  {:<28} {}\n", e->name(), e->parameters());
     for (const auto& [name, entry] : control.functions) fmt::print(log, "Function   : {} ({})\n", name, entry.template get<std::string>("type"));
     for (auto& p : probes) p.execute(sim);
-    if (control.deltaT && *control.deltaT > sim.acousticLimit())
-        fmt::print(log, "warning: system/controlDict: deltaT {} is above the acoustic limit {:.3g} "
-                        "(acousticCFL h / (c0 + |v|max)); the run may go unstable\n", *control.deltaT, sim.acousticLimit());
     fmt::print(log, "\nStarting time loop\n");
     log.flush();
 

@@ -24,6 +24,7 @@ int main(int argc, char** argv) {
         }
         std::signal(SIGINT, sluice::requestStop);
         std::signal(SIGTERM, sluice::requestStop);
+        std::signal(SIGXFSZ, SIG_IGN);   // past a file-size limit, a write fails with an error instead of a kill
         return sluice::runCase(args.get("case", "."), {args.getInt("threads", 0)}, std::cout);
     } catch (const std::exception& e) {   // case errors, bad options, failed writes: one line each
         fmt::print(stderr, "error: {}\n", e.what());

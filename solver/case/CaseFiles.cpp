@@ -18,7 +18,10 @@ int PhysicalProperties::wallIndex(const std::string& name) const {
 }
 
 PhysicalProperties PhysicalProperties::read(const fs::path& caseDir) {
-    const Dict d = Dict::read(caseDir / "constant/physicalProperties", "constant/physicalProperties");
+    return parse(Dict::read(caseDir / "constant/physicalProperties", "constant/physicalProperties"));
+}
+
+PhysicalProperties PhysicalProperties::parse(const Dict& d) {
     d.allowOnly({"dimension", "gravity", "fluids", "walls", "periodic", "domain", "effects"});
     PhysicalProperties pp;
     pp.dimension = d.get<int>("dimension");
@@ -86,7 +89,10 @@ PhysicalProperties PhysicalProperties::read(const fs::path& caseDir) {
 }
 
 SphSchemes SphSchemes::read(const fs::path& caseDir) {
-    const Dict d = Dict::read(caseDir / "system/sphSchemes", "system/sphSchemes");
+    return parse(Dict::read(caseDir / "system/sphSchemes", "system/sphSchemes"));
+}
+
+SphSchemes SphSchemes::parse(const Dict& d) {
     d.allowOnly({"interaction", "kernel", "densityFilter", "freeSurfaceReinitialisation", "densitySummation", "transportVelocity", "divergenceCorrection", "timeStepping",
                  "pairGeometry", "sortEvery"});
     SphSchemes s;
@@ -140,7 +146,10 @@ SphSchemes SphSchemes::read(const fs::path& caseDir) {
 }
 
 ControlDict ControlDict::read(const fs::path& caseDir) {
-    const Dict d = Dict::read(caseDir / "system/controlDict", "system/controlDict");
+    return parse(Dict::read(caseDir / "system/controlDict", "system/controlDict"));
+}
+
+ControlDict ControlDict::parse(const Dict& d) {
     d.allowOnly({"application", "startFrom", "startTime", "stopAt", "endTime", "deltaT", "writeControl",
                  "writeInterval", "purgeWrite", "writeFormat", "writePrecision", "runTimeModifiable", "logInterval",
                  "functions"});

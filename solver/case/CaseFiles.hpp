@@ -34,6 +34,7 @@ struct PhysicalProperties {
     double referenceSpeed() const { return Umax ? *Umax : soundSpeed() / 10.0; }
     int wallIndex(const std::string& name) const;   // -1 when there is no such wall
     static PhysicalProperties read(const std::filesystem::path& caseDir);
+    static PhysicalProperties parse(const Dict& d);   // the same checks on a dictionary already read
 };
 
 // system/sphSchemes
@@ -61,6 +62,7 @@ struct SphSchemes {
     int sortEvery = 50;                 // advection steps between reorderings by cell
 
     static SphSchemes read(const std::filesystem::path& caseDir);
+    static SphSchemes parse(const Dict& d);   // the same checks on a dictionary already read
 };
 
 // system/controlDict
@@ -83,6 +85,7 @@ struct ControlDict {
     std::vector<std::pair<std::string, Dict>> functions;   // function objects run during the solve, by name
 
     static ControlDict read(const std::filesystem::path& caseDir);
+    static ControlDict parse(const Dict& d);   // the same checks on a dictionary already read
 };
 
 } // namespace sluice

@@ -93,4 +93,30 @@ check "the log reports the re-read controlDict" grep -q "re-read system/controlD
 check "purgeWrite 2 keeps the last two times this run wrote, and every earlier one" \
     test "$(ls "$work/long" | grep -E '^[0-9.]+$' | awk -v t="$last" '$1 > t' | wc -l)" -eq 2 -a -d "$work/long/0"
 
+# Semantic checks before any work, each one line naming file, line and key.
+cp -r "$src/tutorials/hydrostaticTank2D" "$work/sem"
+"$bin/sluiceParticles" -case "$work/sem" >/dev/null
+sed -i 's/^endTime:.*/endTime: 0.2/; s/^writeInterval:.*/writeInterval: 0.1/' "$work/sem/system/controlDict"
+sed -i 's/^deltaT:.*/deltaT: 0.1/' "$work/sem/system/controlDict"
+"$bin/sluice" -case "$work/sem" >/dev/null 2>"$work/err"; rc=$?
+check "a time step above the acoustic limit is refused" test $rc -ne 0 -a "$(cat "$work/err")" = \
+    "error: system/controlDict:7: key 'deltaT': 0.1 s is above the acoustic stability limit 0.002467 s (acousticCFL h / (c0 + |v|max)); use a smaller step or 'deltaT: auto'"
+sed -i 's/^deltaT:.*/deltaT: auto/' "$work/sem/system/controlDict"
+"$bin/sluice" -case "$work/sem" >/dev/null 2>&1
+sed -i 's/^startFrom:.*/startFrom: startTime/' "$work/sem/system/controlDict"
+"$bin/sluice" -case "$work/sem" >/dev/null 2>"$work/err"; rc=$?
+check "starting from 0 with later times on disk is refused" test $rc -ne 0 -a "$(cat "$work/err")" = \
+    "error: system/controlDict:4: key 'startTime': starting from time 0 would overwrite the later times 0.1 .. 0.2 in $work/sem; continue with 'startFrom: latestTime', or remove them first (sluiceListTimes -rmAfter 0)"
+"$bin/sluiceListTimes" -case "$work/sem" -rmAfter 0
+check "sluiceListTimes -rmAfter 0 leaves 0 only" test "$("$bin/sluiceListTimes" -case "$work/sem" -check)" = "0"
+sed -i 's/Umax: 0.9486833, eos: { type: linear }/eos: { type: linear, c0: 5 }/' "$work/sem/constant/physicalProperties"
+"$bin/sluice" -case "$work/sem" >"$work/out" 2>&1
+check "a small c0 is warned about with the numbers" grep -q \
+    "warning: constant/physicalProperties: c0 = 5 m/s is less than 10 times the speed the flow can reach, 1.319 m/s (Mach 0.26 > 0.1: density errors above 1 %)" "$work/out"
+"$bin/sluiceListTimes" -case "$work/sem" -rmAfter 0
+echo "domain: { min: [0, 0], max: [1, 1] }" >>"$work/sem/constant/physicalProperties"
+"$bin/sluice" -case "$work/sem" >/dev/null 2>"$work/err"; rc=$?
+outsideMessage() { grep -qE "^error: 0/particles.vtp: particle 33 at \[1.005[0-9]*, 0.015[0-9]*\] lies outside the domain of constant/physicalProperties \(x in \[0, 1\]\)$" "$work/err"; }
+check "particles outside the domain are refused" outsideMessage
+
 [ $fails -eq 0 ] || { echo "$fails check(s) failed"; exit 1; }

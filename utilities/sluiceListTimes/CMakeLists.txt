@@ -1,0 +1,2 @@
+add_executable(sluiceListTimes sluiceListTimes.cpp)
+target_link_libraries(sluiceListTimes PRIVATE sluice)
