@@ -193,11 +193,13 @@ template <int D> int run(const fs::path& caseDir, const ControlDict& control, co
         writeTimeDirectory(caseDir, name, out);
         written.push_back(name);
         const auto keep = static_cast<std::size_t>(runTime.control().purgeWrite);
+        std::vector<std::string> purged;
         while (keep > 0 && written.size() > keep) {
-            fs::remove_all(caseDir / written.front());
+            purged.push_back(written.front());
             written.pop_front();
         }
-        writeSeries(caseDir);
+        writeSeries(caseDir, purged);   // first: a stop between the two steps leaves a series of existing times
+        for (const auto& old : purged) fs::remove_all(caseDir / old);
         fmt::print(log, "Writing time {} (step {})\n", name, sim.step());
     };
 

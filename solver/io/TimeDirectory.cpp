@@ -182,8 +182,11 @@ template <int D> void writeParticles(const fs::path& file, const Particles<D>& P
     const int ok = writer->Write();
     if (!ok || errors->failed || writer->GetErrorCode() != vtkErrorCode::NoError) {
         // (vtkErrorCode's names live in VTK::CommonMisc, which is not worth linking for this line.)
-        const std::string why = errors->failed ? errors->message
-                                               : fmt::format("VTK error code {}", writer->GetErrorCode());
+        // VTK's pipeline message for a failed write dumps its request object: say what it usually means instead.
+        const bool pipeline = errors->message.find("returned failure") != std::string::npos;
+        const std::string why = pipeline || !errors->failed
+                                    ? "the disk is full, or a file-size or permission limit is in the way"
+                                    : errors->message;
         throw std::runtime_error(fmt::format("{}: cannot write the file: {}", file.string(), why));
     }
 }
@@ -374,8 +377,14 @@ void writeTimeDirectory(const fs::path& caseDir, const std::string& name, const 
     fs::create_directories(tmp, ec);
     check(tmp, "create the directory");
 
-    writeParticles(tmp / "particles.vtp", state.particles);
-    writeText(tmp / "time", timeText(name, state));
+    try {
+        writeParticles(tmp / "particles.vtp", state.particles);
+        writeText(tmp / "time", timeText(name, state));
+    } catch (...) {
+        std::error_code ignored;
+        fs::remove_all(tmp, ignored);   // nothing half-written stays behind
+        throw;
+    }
 
     fs::remove_all(final, ec);
     check(final, "remove the old directory");
@@ -431,13 +440,14 @@ std::vector<std::pair<double, std::string>> listTimes(const fs::path& caseDir) {
     return times;
 }
 
-void writeSeries(const fs::path& caseDir) {
+void writeSeries(const fs::path& caseDir, const std::vector<std::string>& leaveOut) {
     std::string text = "<?xml version=\"1.0\"?>\n"
                        "<VTKFile type=\"Collection\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
                        "  <Collection>\n";
     // Time names are numbers, so nothing in them needs XML escaping.
     for (const auto& [value, name] : listTimes(caseDir))
-        if (fs::is_regular_file(caseDir / name / "particles.vtp"))
+        if (fs::is_regular_file(caseDir / name / "particles.vtp") &&
+            std::find(leaveOut.begin(), leaveOut.end(), name) == leaveOut.end())
             text += fmt::format("    <DataSet timestep=\"{}\" group=\"\" part=\"0\" file=\"{}/particles.vtp\"/>\n",
                                 value, name);
     text += "  </Collection>\n"

@@ -41,7 +41,9 @@ template <int D> TimeState<D> readTimeDirectory(const std::filesystem::path& dir
 std::vector<std::pair<double, std::string>> listTimes(const std::filesystem::path& caseDir);
 
 // Rewrites <caseDir>/particles.pvd atomically from the time directories present.
-void writeSeries(const std::filesystem::path& caseDir);
+// Times named in `leaveOut` are not listed: a caller about to remove them writes the series first, so that the
+// series never lists a directory that is gone.
+void writeSeries(const std::filesystem::path& caseDir, const std::vector<std::string>& leaveOut = {});
 
 // Writes `text` to `file` atomically (temporary name, then rename).
 void writeFileAtomically(const std::filesystem::path& file, const std::string& text);

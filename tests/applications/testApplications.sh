@@ -119,4 +119,32 @@ echo "domain: { min: [0, 0], max: [1, 1] }" >>"$work/sem/constant/physicalProper
 outsideMessage() { grep -qE "^error: 0/particles.vtp: particle 33 at \[1.005[0-9]*, 0.015[0-9]*\] lies outside the domain of constant/physicalProperties \(x in \[0, 1\]\)$" "$work/err"; }
 check "particles outside the domain are refused" outsideMessage
 
+# SIGKILL at random instants, many of them during writes (a write every 0.02 s of simulated time): the latest
+# complete time directory always reads back and particles.pvd lists only complete times.
+cp -r "$src/tutorials/hydrostaticTank2D" "$work/kill"
+sed -i 's/^endTime:.*/endTime: 1000/; s/^writeInterval:.*/writeInterval: 0.02/; s/^purgeWrite:.*//' "$work/kill/system/controlDict"
+echo "purgeWrite: 3" >>"$work/kill/system/controlDict"
+"$bin/sluiceParticles" -case "$work/kill" >/dev/null
+killedOk=0
+RANDOM=7
+for k in $(seq 20); do
+    "$bin/sluice" -case "$work/kill" >/dev/null 2>&1 &
+    pid=$!
+    sleep "0.$(printf '%03d' $((RANDOM % 600 + 100)))"
+    kill -KILL $pid; wait $pid 2>/dev/null
+    "$bin/sluiceListTimes" -case "$work/kill" -check >/dev/null 2>"$work/err" && killedOk=$((killedOk + 1)) || cat "$work/err"
+done
+check "after 20 SIGKILLs every time directory and particles.pvd read back" test $killedOk -eq 20
+check "the killed runs made progress" test "$("$bin/sluiceListTimes" -case "$work/kill" | wc -l)" -ge 2
+
+# A failed write (past a file-size limit) stops the run with an error and leaves the previous times intact.
+cp -r "$src/tutorials/hydrostaticTank2D" "$work/full"
+"$bin/sluiceParticles" -case "$work/full" >/dev/null
+(ulimit -f 100; "$bin/sluice" -case "$work/full" >/dev/null 2>"$work/err"); rc=$?
+check "a write past the file-size limit exits non-zero with one line" test $rc -ne 0 -a "$(wc -l <"$work/err")" -eq 1
+check "the error names the file that could not be written" grep -q "particles.vtp" "$work/err"
+check "the error says why" grep -qx "error: $work/full/1.tmp/particles.vtp: cannot write the file: the disk is full, or a file-size or permission limit is in the way" "$work/err"
+previousReadable() { "$bin/sluiceListTimes" -case "$work/full" -check >/dev/null && [ ! -e "$work/full/1.tmp" ]; }
+check "the previous times stay readable and no partial directory is left" previousReadable
+
 [ $fails -eq 0 ] || { echo "$fails check(s) failed"; exit 1; }

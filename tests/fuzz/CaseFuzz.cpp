@@ -525,6 +525,7 @@ void writeFile(const fs::path& file, const std::string& text) {
 // ---- Crashes: save the input of the execution that crashed ----
 
 std::atomic<const std::string*> crashInput{nullptr};
+std::atomic<int> crashTarget{0};
 char crashPath[1024] = "";
 
 void saveCrashInput() {
@@ -541,8 +542,11 @@ void saveCrashInput() {
         left -= static_cast<std::size_t>(n);
     }
     ::close(fd);
-    const char note[] = "\ncaseFuzz: the input of the crash is in ";
+    const char note[] = "\ncaseFuzz: CRASH: the input (";
+    const char* target = targetName(crashTarget.load());
     [[maybe_unused]] ssize_t r = ::write(2, note, sizeof note - 1);
+    r = ::write(2, target, std::strlen(target));
+    r = ::write(2, ") is in ", 8);
     r = ::write(2, crashPath, std::strlen(crashPath));
     r = ::write(2, "\n", 1);
 }
@@ -636,9 +640,9 @@ private:
 
 std::string Summary::line() const {
     return fmt::format("caseFuzz: executions {}, seconds {:.1f}, executions/s {:.0f}, caseErrors {}, accepted {}, "
-                       "multiLineMessages {}, bugs {}, pool {}, slowest {:.3f} s, largest input {} bytes",
+                       "multiLineMessages {}, controlCharMessages {}, bugs {}, pool {}, slowest {:.3f} s, largest input {} bytes",
                        executions, seconds, seconds > 0 ? static_cast<double>(executions) / seconds : 0.0,
-                       caseErrors, accepted, multiLineMessages, bugs, poolSize, slowestSeconds, maxInputBytes);
+                       caseErrors, accepted, multiLineMessages, controlCharMessages, bugs, poolSize, slowestSeconds, maxInputBytes);
 }
 
 Summary fuzz(const std::vector<SeedFile>& corpus, const Options& options) {
@@ -674,6 +678,7 @@ Summary fuzz(const std::vector<SeedFile>& corpus, const Options& options) {
         Outcome outcome = Outcome::accepted;
         message.clear();
         const auto begin = Clock::now();
+        crashTarget.store(static_cast<int>(t));
         watchdog.begin(&input, static_cast<int>(t), exec);
         try {
             outcome = runOne(input, static_cast<int>(t), &message);
@@ -714,6 +719,11 @@ Summary fuzz(const std::vector<SeedFile>& corpus, const Options& options) {
         }
         if (outcome == Outcome::accepted) ++summary.accepted;
         else ++summary.caseErrors;
+        if (outcome != Outcome::accepted &&
+            std::any_of(message.begin(), message.end(), [](char c) {
+                return (static_cast<unsigned char>(c) < 0x20 && c != '\n' && c != '\t') || c == 0x7f;
+            }))
+            ++summary.controlCharMessages;
 
         const std::string shape = outcome == Outcome::accepted ? std::string("<accepted>") : shapeOf(message, words);
         if (shapes[t].insert(shape).second && input.size() <= poolInputLimit) {

@@ -58,6 +58,7 @@ struct Summary {
     std::uint64_t accepted = 0;                 // inputs every check passed
     std::uint64_t caseErrors = 0;               // inputs rejected with a CaseError (multi-line ones included)
     std::uint64_t multiLineMessages = 0;        // CaseErrors whose message has a '\n'
+    std::uint64_t controlCharMessages = 0;      // CaseErrors whose message has another control character ('\r', NUL)
     std::uint64_t bugs = 0;                     // other exceptions (and multi-line messages, if they are bugs)
     std::uint64_t poolSize = 0;                 // inputs kept for a new error-message shape
     std::uint64_t maxInputBytes = 0;

@@ -81,8 +81,9 @@ TEST(CaseFuzz, DeepNesting) {
         EXPECT_EQ(outcomeOf("a: " + nested("[", "]", 400) + "\n", target).rfind("CaseError: ", 0), 0u);
     }
     // yaml-cpp's DeepRecursion says only "bad file" (its message for the depth guard).
-    EXPECT_EQ(outcomeOf("endTime: " + nested("[", "]", 10000) + "\n", controlDict).substr(0, 49),
-              "CaseError: system/controlDict:1: malformed YAML:");
+    EXPECT_EQ(outcomeOf("endTime: " + nested("[", "]", 10000) + "\n", controlDict)
+                  .rfind("CaseError: system/controlDict:1: malformed YAML: ", 0),
+              0u);
 }
 
 // Numbers at and past the limits of double and int, in each kind of key: a CaseError or accepted, never another

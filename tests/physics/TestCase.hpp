@@ -39,6 +39,17 @@ public:
         std::ofstream(dir_ / file) << std::regex_replace(text.str(), line, "$1" + key + ": " + value);
     }
 
+    // Takes over another case's directory as it is now (dictionaries and written times).
+    void copyFrom(const TestCase& other) {
+        std::filesystem::remove_all(dir_);
+        std::filesystem::copy(other.dir_, dir_, std::filesystem::copy_options::recursive);
+    }
+    void removeTimesAfter(double time) {
+        for (const auto& [t, name] : times())
+            if (t > time) std::filesystem::remove_all(dir_ / name);
+        writeSeries(dir_);
+    }
+
     template <int D> void generate() {
         auto generated = generateParticles<D>(dir_);
         writeTimeDirectory<D>(dir_, "0", {{0.0, 0, 0.0, generated.dx}, generated.particles, std::nullopt});

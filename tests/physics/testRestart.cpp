@@ -1,8 +1,24 @@
 // A run split in two by a restart (startFrom latestTime) gives the same particles as one straight run: the
-// written state is the whole state, so with the same thread count the two agree bit for bit.
+// written state is the whole state, so the two agree bit for bit (the pair sums are per-particle gathers, so
+// not even the thread count matters).
 #include "TestCase.hpp"
 
 using namespace sluice;
+
+namespace {
+
+void expectSameParticles(const TimeState<2>& a, const TimeState<2>& b) {
+    ASSERT_EQ(a.info.time, b.info.time);
+    ASSERT_EQ(a.particles.size(), b.particles.size());
+    for (std::size_t i = 0; i < a.particles.size(); ++i) {
+        ASSERT_EQ(a.particles.id[i], b.particles.id[i]);
+        ASSERT_EQ(a.particles.pos[i], b.particles.pos[i]) << "particle " << a.particles.id[i];
+        ASSERT_EQ(a.particles.vel[i], b.particles.vel[i]) << "particle " << a.particles.id[i];
+        ASSERT_EQ(a.particles.rho[i], b.particles.rho[i]) << "particle " << a.particles.id[i];
+    }
+}
+
+} // namespace
 
 TEST(Restart, SplitRunEqualsStraightRun) {
     cases::TestCase straight("damBreak2D", "straight"), split("damBreak2D", "split");
@@ -19,13 +35,24 @@ TEST(Restart, SplitRunEqualsStraightRun) {
     ASSERT_EQ(split.run(2), 0) << split.log();
     EXPECT_NE(split.log().find("Start time : 0.1"), std::string::npos) << split.log();
 
-    const auto a = straight.latest<2>(), b = split.latest<2>();
-    ASSERT_EQ(a.info.time, b.info.time);
-    ASSERT_EQ(a.particles.size(), b.particles.size());
-    for (std::size_t i = 0; i < a.particles.size(); ++i) {
-        ASSERT_EQ(a.particles.id[i], b.particles.id[i]);
-        ASSERT_EQ(a.particles.pos[i], b.particles.pos[i]) << "particle " << a.particles.id[i];
-        ASSERT_EQ(a.particles.vel[i], b.particles.vel[i]) << "particle " << a.particles.id[i];
-        ASSERT_EQ(a.particles.rho[i], b.particles.rho[i]) << "particle " << a.particles.id[i];
+    expectSameParticles(straight.latest<2>(), split.latest<2>());
+}
+
+TEST(Restart, FromEveryWrittenTimeEqualsStraightRun) {
+    cases::TestCase straight("damBreak2D", "straightAll");
+    straight.set("system/particleDict", "dx", "0.03");
+    straight.set("system/controlDict", "writeInterval", "0.05");
+    straight.set("system/controlDict", "endTime", "0.2");
+    straight.set("system/sphSchemes", "sortEvery", "7");   // reorderings fall between the written times too
+    straight.generate<2>();
+    ASSERT_EQ(straight.run(2), 0) << straight.log();
+    const auto reference = straight.latest<2>();
+    for (const double from : {0.05, 0.1, 0.15}) {
+        cases::TestCase restart("damBreak2D", "restartAll");
+        restart.copyFrom(straight);
+        restart.removeTimesAfter(from);
+        ASSERT_EQ(restart.run(1), 0) << restart.log();   // one thread, where the straight run had two
+        SCOPED_TRACE("restart from " + std::to_string(from));
+        expectSameParticles(reference, restart.latest<2>());
     }
 }
