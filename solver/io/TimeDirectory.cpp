@@ -197,7 +197,9 @@ public:
     explicit ParticleFile(const fs::path& file) : name_(file.string()) {
         if (!fs::is_regular_file(file)) fail("missing file");
         std::error_code ec;
-        if (fs::file_size(file, ec) == 0) fail("empty file");   // VTK would say "byte index -1: no element found"
+        const auto bytes = fs::file_size(file, ec);
+        if (bytes == 0) fail("empty file");   // VTK would say "byte index -1: no element found"
+        checkDeclaredSize(file, bytes);
         errors_->watch(reader_);
         errors_->watch(reader_->GetExecutive());
         reader_->SetReaderErrorObserver(errors_);
@@ -213,6 +215,25 @@ public:
     }
 
     std::size_t size() const { return static_cast<std::size_t>(poly_->GetNumberOfPoints()); }
+
+    // VTK allocates what the header declares before it reads a byte of data: a header that claims more points
+    // than the file can hold (3 doubles a point at least) is refused here, before it costs memory.
+    void checkDeclaredSize(const fs::path& file, std::uintmax_t bytes) const {
+        std::ifstream in(file, std::ios::binary);
+        std::string head(4096, '\0');
+        in.read(head.data(), static_cast<std::streamsize>(head.size()));
+        head.resize(static_cast<std::size_t>(in.gcount()));
+        const std::string key = "NumberOfPoints=\"";
+        const auto at = head.find(key);
+        if (at == std::string::npos) return;   // VTK itself will say what is wrong
+        const char* first = head.data() + at + key.size();
+        std::uintmax_t points = 0;
+        const auto [end, ec] = std::from_chars(first, head.data() + head.size(), points);
+        if (ec != std::errc() || *end != '"')
+            fail("the header's NumberOfPoints is not a number of particles");
+        if (points > bytes / 24)
+            fail(fmt::format("the header declares {} particles, but the file holds only {} bytes", points, bytes));
+    }
 
     [[noreturn]] void fail(const std::string& message) const {
         throw CaseError(fmt::format("{}: {}", name_, message));

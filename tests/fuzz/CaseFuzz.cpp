@@ -171,8 +171,9 @@ namespace {
 
 constexpr std::size_t maxInput = 2u << 20;   // inputs are cut to 2 MiB
 
+// "\0" inserts one NUL byte.
 const char* const specials[] = {"{", "}", "[", "]", ":", ",", "-", "#", "&", "*", "!", "|", ">", "'", "\"", "%",
-                                "@", "`", "?", "\n", "\t", " ", "\r", "\\", ": ", "- ", "\n  ", ", ", "\0"};   // "\0": a NUL
+                                "@", "`", "?", "\n", "\t", " ", "\r", "\\", ": ", "- ", "\n  ", ", ", "\0"};
 
 const char* const extremes[] = {
     "1e308", "-1e308", "1e309", "-1e309", "1.7976931348623157e308", "4.9e-324", "1e-400", "-0", "-0.0", "0",
@@ -308,7 +309,8 @@ private:
     std::pair<std::size_t, std::size_t> numberOrValue(const std::string& s) {
         std::vector<std::size_t> starts;
         for (std::size_t k = 0; k < s.size() && starts.size() < 4096; ++k)
-            if (std::isdigit(static_cast<unsigned char>(s[k])) && (k == 0 || !isNumberChar(s[k - 1]))) starts.push_back(k);
+            if (std::isdigit(static_cast<unsigned char>(s[k])) && (k == 0 || !isNumberChar(s[k - 1])))
+                starts.push_back(k);
         if (starts.empty()) return value(s);
         std::size_t b = starts[below(starts.size())];
         if (b > 0 && (s[b - 1] == '-' || s[b - 1] == '+')) --b;
@@ -640,9 +642,11 @@ private:
 
 std::string Summary::line() const {
     return fmt::format("caseFuzz: executions {}, seconds {:.1f}, executions/s {:.0f}, caseErrors {}, accepted {}, "
-                       "multiLineMessages {}, controlCharMessages {}, bugs {}, pool {}, slowest {:.3f} s, largest input {} bytes",
+                       "multiLineMessages {}, controlCharMessages {}, bugs {}, pool {}, slowest {:.3f} s, "
+                       "largest input {} bytes",
                        executions, seconds, seconds > 0 ? static_cast<double>(executions) / seconds : 0.0,
-                       caseErrors, accepted, multiLineMessages, controlCharMessages, bugs, poolSize, slowestSeconds, maxInputBytes);
+                       caseErrors, accepted, multiLineMessages, controlCharMessages, bugs, poolSize, slowestSeconds,
+                       maxInputBytes);
 }
 
 Summary fuzz(const std::vector<SeedFile>& corpus, const Options& options) {

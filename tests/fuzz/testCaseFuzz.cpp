@@ -102,7 +102,8 @@ TEST(CaseFuzz, ExtremeNumbers) {
             const std::string water = "dimension: 2\ngravity: [" + x + ", " + x + "]\nfluids: { w: { rho0: " + x +
                                       ", nu: " + x + ", eos: { type: tait, c0: " + x + ", pBackground: " + x +
                                       " } } }\ndomain: { min: [0, 0], max: [" + x + ", " + x + "] }\n";
-            for (const auto& [text, target] : {std::pair{control, int(controlDict)}, std::pair{schemes, int(sphSchemes)},
+            for (const auto& [text, target] : {std::pair{control, int(controlDict)},
+                                               std::pair{schemes, int(sphSchemes)},
                                                std::pair{physics, int(physicalProperties)},
                                                std::pair{water, int(physicalProperties)}}) {
                 const std::string outcome = outcomeOf(text, target);

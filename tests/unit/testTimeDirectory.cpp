@@ -2,6 +2,7 @@
 
 #include "case/CaseError.hpp"
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include <vtkNew.h>
@@ -320,6 +321,23 @@ TEST_F(TimeDirectoryTest, MissingTimeFileThrowsCaseErrorNamingIt) {
     writeTimeDirectory(caseDir, "1", randomState<2>(5, 3, true));
     fs::remove(caseDir / "1" / "time");
     expectReadFails<2>(caseDir / "1", (caseDir / "1" / "time").string());
+}
+
+// A header that declares a million times more particles than the file holds would make VTK allocate them all.
+TEST_F(TimeDirectoryTest, HugeHeaderIsRefusedBeforeAllocating) {
+    writeTimeDirectory(caseDir, "1", randomState<3>(300, 200, false));
+    const fs::path vtp = caseDir / "1" / "particles.vtp";
+    std::string text = readText(vtp);
+    const auto at = text.find("NumberOfPoints=\"") + 16;
+    text.replace(at, text.find('"', at) - at, "100000000000000");
+    writeBytes(vtp, text);
+    try {
+        (void)readTimeDirectory<3>(caseDir / "1");
+        FAIL() << "a huge header was read";
+    } catch (const CaseError& e) {
+        EXPECT_EQ(std::string(e.what()), fmt::format("{}: the header declares 100000000000000 particles, but the file "
+                                                     "holds only {} bytes", vtp.string(), text.size()));
+    }
 }
 
 TEST_F(TimeDirectoryTest, ThreeDimensionalParticlesReadAs2DThrow) {
