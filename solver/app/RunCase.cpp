@@ -199,7 +199,7 @@ template <int D> int run(const fs::path& caseDir, const ControlDict& control, co
             written.pop_front();
         }
         writeSeries(caseDir, purged);   // first: a stop between the two steps leaves a series of existing times
-        for (const auto& old : purged) fs::remove_all(caseDir / old);
+        for (const auto& old : purged) removeTimeDirectory(caseDir, old);
         fmt::print(log, "Writing time {} (step {})\n", name, sim.step());
     };
 

@@ -407,10 +407,26 @@ void writeTimeDirectory(const fs::path& caseDir, const std::string& name, const 
         throw;
     }
 
-    fs::remove_all(final, ec);
-    check(final, "remove the old directory");
+    // An old directory of this name is first renamed out of the way (renames are atomic; a recursive removal
+    // stopped half-way would leave a time directory without its particles).
+    const fs::path old = caseDir / (name + ".old");
+    if (fs::exists(final)) {
+        fs::remove_all(old, ec);
+        fs::rename(final, old, ec);
+        check(final, "move the old directory aside");
+    }
     fs::rename(tmp, final, ec);
     check(final, fmt::format("rename {} to it", tmp.string()));
+    fs::remove_all(old, ec);
+}
+
+void removeTimeDirectory(const fs::path& caseDir, const std::string& name) {
+    const fs::path doomed = caseDir / (name + ".removed");
+    std::error_code ec;
+    fs::remove_all(doomed, ec);
+    fs::rename(caseDir / name, doomed, ec);   // atomically out of the list of times, then at leisure
+    if (ec) throw std::runtime_error(fmt::format("{}: cannot remove the directory: {}", (caseDir / name).string(), ec.message()));
+    fs::remove_all(doomed, ec);
 }
 
 template <int D> TimeState<D> readTimeDirectory(const fs::path& dir) {

@@ -33,6 +33,9 @@ template <int D> struct TimeState {
 template <int D>
 void writeTimeDirectory(const std::filesystem::path& caseDir, const std::string& name, const TimeState<D>& state);
 
+// Removes <caseDir>/<name> so that no reader ever sees it half removed (it is renamed first).
+void removeTimeDirectory(const std::filesystem::path& caseDir, const std::string& name);
+
 // Reads <dir>/particles.vtp and <dir>/time. Throws CaseError naming the file when it is missing or unreadable,
 // or when the particles are not `D`-dimensional (a z coordinate in a 2-D case).
 template <int D> TimeState<D> readTimeDirectory(const std::filesystem::path& dir);

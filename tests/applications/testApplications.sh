@@ -119,6 +119,22 @@ echo "domain: { min: [0, 0], max: [1, 1] }" >>"$work/sem/constant/physicalProper
 outsideMessage() { grep -qE "^error: 0/particles.vtp: particle 33 at \[1.005[0-9]*, 0.015[0-9]*\] lies outside the domain of constant/physicalProperties \(x in \[0, 1\]\)$" "$work/err"; }
 check "particles outside the domain are refused" outsideMessage
 
+# stopAt and writeInterval edited while running: writeNow writes the current time and stops.
+sed -i 's/^endTime:.*/endTime: 100000/; s/^writeInterval:.*/writeInterval: 0.5/' "$work/long/system/controlDict"
+"$bin/sluice" -case "$work/long" >"$work/long/log" 2>&1 &
+pid=$!
+before=$(ls "$work/long" | grep -cE '^[0-9.]+$')
+for k in $(seq 600); do [ "$(ls "$work/long" | grep -cE '^[0-9.]+$')" -gt "$before" ] && break; sleep 0.1; done
+sed -i 's/^writeInterval:.*/writeInterval: 0.25/' "$work/long/system/controlDict"
+sleep 1
+sed -i 's/^stopAt:.*/stopAt: writeNow/' "$work/long/system/controlDict"
+wait $pid; rc=$?
+check "stopAt writeNow edited in while running stops the run cleanly" test $rc -eq 0
+check "the log says it stopped for stopAt writeNow" grep -q "Stopped: stopAt writeNow" "$work/long/log"
+check "a writeInterval edited in takes effect" grep -q "writeInterval 0.25" "$work/long/log"
+quarterWritten() { ls "$work/long" | grep -qE '\.(25|75)$'; }
+check "times on the new quarter grid are written" quarterWritten
+
 # SIGKILL at random instants, many of them during writes (a write every 0.02 s of simulated time): the latest
 # complete time directory always reads back and particles.pvd lists only complete times.
 cp -r "$src/tutorials/hydrostaticTank2D" "$work/kill"

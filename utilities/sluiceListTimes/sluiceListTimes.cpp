@@ -47,9 +47,11 @@ int main(int argc, char** argv) {
             const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), after);
             if (ec != std::errc() || end != text.data() + text.size())
                 throw std::invalid_argument(fmt::format("option '-rmAfter' needs a time, got '{}'", text));
+            std::vector<std::string> removed;
             for (const auto& [t, name] : times)
-                if (t > after) fs::remove_all(caseDir / name);
-            sluice::writeSeries(caseDir);
+                if (t > after) removed.push_back(name);
+            sluice::writeSeries(caseDir, removed);
+            for (const auto& name : removed) sluice::removeTimeDirectory(caseDir, name);
             return 0;
         }
         const int dimension = args.has("check") ? sluice::PhysicalProperties::read(caseDir).dimension : 0;
