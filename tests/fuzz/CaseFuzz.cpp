@@ -230,7 +230,7 @@ public:
             }
             texts_.push_back(&f.text);
         }
-        std::sort(words_.begin(), words_.end());   // the order of an unordered_set is not deterministic
+        std::sort(words_.begin(), words_.end());
     }
 
     const std::vector<std::string>& words() const { return words_; }
@@ -467,11 +467,19 @@ private:
     std::vector<const std::string*> texts_;
 };
 
-// The shape of an error message, for the only feedback the engine has: numbers dropped, and a quoted part kept
-// only when it is made of corpus words (a key path or a valid value), so that random words give no new shapes.
+// The shape of an error message, for the only feedback the engine has: numbers dropped, a quoted part kept only
+// when it is made of corpus words (a key path or a valid value), and of yaml-cpp's message only the part before
+// any ':' (it may end with text of the input, as in "bad YAML version: 1.x"), so that random text gives no new
+// shapes.
 std::string shapeOf(const std::string& message, const std::unordered_set<std::string>& words) {
     std::string out;
-    for (std::size_t k = 0; k < message.size(); ++k) {
+    const std::string malformed = ": malformed YAML: ";
+    const std::size_t yaml = message.find(malformed);
+    if (yaml != std::string::npos) {
+        const std::size_t b = yaml + malformed.size();
+        return "malformed YAML: " + message.substr(b, std::min<std::size_t>(message.find(':', b) - b, 60));
+    }
+    for (std::size_t k = 0; k < message.size() && out.size() < 300; ++k) {
         const char c = message[k];
         if (std::isdigit(static_cast<unsigned char>(c))) {
             if (out.empty() || out.back() != '#') out += '#';
@@ -734,9 +742,10 @@ Summary fuzz(const std::vector<SeedFile>& corpus, const Options& options) {
             if (pool[t].size() < poolLimit) pool[t].push_back(input);
             else pool[t][mutator.below(poolLimit)] = input;
         }
-        summary.executions = exec + 1;
         if (options.verbose && options.executions >= 10 && (exec + 1) % (options.executions / 10) == 0) {
+            summary.executions = exec + 1;
             summary.seconds = std::chrono::duration<double>(Clock::now() - start).count();
+            summary.poolSize = pool[0].size() + pool[1].size() + pool[2].size();
             std::fprintf(stderr, "%s\n", summary.line().c_str());
         }
     }

@@ -246,6 +246,10 @@ TEST_F(CaseDirectory, SphSchemesErrors) {
 
 TEST_F(CaseDirectory, ControlDictErrors) {
     EXPECT_EQ(controlError("writeInterval: 0.1\n"), "system/controlDict:1: missing key 'endTime'");
+    EXPECT_EQ(controlError("endTime: 1\nwriteInterval: 0\n"),
+              "system/controlDict:2: key 'writeInterval': must be positive, got 0");
+    EXPECT_EQ(controlError("endTime: 1\nwriteControl: timeStep\nwriteInterval: 2.5\n"),
+              "system/controlDict:3: key 'writeInterval': writeControl timeStep needs a whole number of steps, got 2.5");
     EXPECT_EQ(controlError("endTime: soon\nwriteInterval: 0.1\n"),
               "system/controlDict:1: key 'endTime': expected a number, got 'soon'");
     EXPECT_EQ(controlError("startTime: 2\nendTime: 1\nwriteInterval: 0.1\n"),

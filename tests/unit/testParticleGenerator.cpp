@@ -103,6 +103,11 @@ TEST_F(Generator, ErrorsNameFileLineAndKey) {
     EXPECT_EQ(error(2, "dx: 1e-7\nregions:\n" + box),
               "system/particleDict:3: key 'regions[0].type': dx = 1e-07 would give about 1e+14 lattice points in "
               "this region (limit 2e+08); is the spacing right?");
+    EXPECT_EQ(error(2, "dx: 0.1\nregions:\n  - { type: box, wall: tank, min: [0, 0], max: [1, 1] }\n"),
+              "system/particleDict:2: key 'regions': no region gives fluid particles");
+    EXPECT_EQ(error(2, "dx: 0.1\nregions:\n" + box + box),
+              "system/particleDict:2: key 'regions': fluid particle at [0.05, 0.05] lies within dx/2 of a fluid "
+              "particle: fluid regions overlap");
     EXPECT_EQ(error(2, "dx: 0.1\nregions:\n" + box + "  - { type: box, wall: tank, min: [0.5, 0.5], max: [0.7, 0.7] }\n"),
               "system/particleDict:2: key 'regions': fluid particle at [0.55, 0.55] lies within dx/2 of a wall "
               "particle: fluid and wall regions overlap");

@@ -340,6 +340,19 @@ TEST_F(TimeDirectoryTest, HugeHeaderIsRefusedBeforeAllocating) {
     }
 }
 
+// Flat 3-D particles (z = 0 everywhere) are caught by the dimension the time file records.
+TEST_F(TimeDirectoryTest, TwoDimensionalParticlesReadAs3DThrowWithTheDimensions) {
+    writeTimeDirectory(caseDir, "1", randomState<2>(5, 3, false));
+    try {
+        (void)readTimeDirectory<3>(caseDir / "1");
+        FAIL() << "2-D particles were read as 3-D";
+    } catch (const CaseError& e) {
+        EXPECT_EQ(std::string(e.what()), (caseDir / "1" / "time").string() +
+                                             ":2: key 'dimension': these particles are 2-D, but constant/"
+                                             "physicalProperties says 3-D");
+    }
+}
+
 TEST_F(TimeDirectoryTest, ThreeDimensionalParticlesReadAs2DThrow) {
     writeTimeDirectory(caseDir, "1", randomState<3>(5, 3, false));
     expectReadFails<2>(caseDir / "1", (caseDir / "1" / "particles.vtp").string());
