@@ -3,7 +3,7 @@
 #include <fmt/format.h>
 #include <fmt/ostream.h>
 #include <tbb/blocked_range.h>
-#include <tbb/parallel_reduce.h>
+#include <tbb/parallel_reduce.h>  // parallel_deterministic_reduce: the same CSV on every run
 
 #include <cmath>
 #include <limits>
@@ -48,7 +48,7 @@ template <int D> void Probes<D>::execute(const Simulation<D>& sim) {
     for (const auto& x : points_) {
         // sums: V W, p V W, U V W
         using Sums = Eigen::Matrix<double, D + 2, 1>;
-        const Sums s = tbb::parallel_reduce(
+        const Sums s = tbb::parallel_deterministic_reduce(
             tbb::blocked_range<std::size_t>(0, P.nFluid), Sums(Sums::Zero()),
             [&](const auto& r, Sums acc) {
                 for (std::size_t j = r.begin(); j != r.end(); ++j) {

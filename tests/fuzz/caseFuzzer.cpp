@@ -3,6 +3,9 @@
 //   caseFuzzer [-executions N] [-seed S] [-timeout SECONDS] [-save DIR] [-source DIR] [-multiLineIsBug] [-verbose]
 //   caseFuzzer -replay TARGET FILE...      # runs saved inputs; TARGET: controlDict, sphSchemes, physicalProperties
 //
+// Defaults: 1000000 executions, seed 1, timeout 1 s, save /tmp, source the tree it was built from (its tutorials/
+// and tests/fuzz/corpus/ are the seeds). -multiLineIsBug counts a CaseError message with a '\n' as a bug.
+//
 // Prints one summary line; exits 0 when no bug was found, 1 on a bug (an exception other than sluice::CaseError),
 // 2 on a usage error, 3 on a hang (an execution over -timeout seconds, 1 by default); a crash or a sanitizer report
 // ends it with the signal or the sanitizer's status. Inputs of bugs, hangs and crashes are saved under -save (/tmp).
