@@ -338,3 +338,16 @@ TEST_F(CaseDirectory, PhysicalPropertiesWallErrors) {
     EXPECT_EQ(physicsError("dimension: 2\n" + water + "walls:\n  tank:\n"),
               "constant/physicalProperties:7: key 'walls.tank': no value given");
 }
+
+// Values echoed from a file are escaped, so that a quoted key or name with a newline or a control character
+// still gives a one-line error.
+TEST(CaseError, EchoedNewlinesAndControlCharactersAreEscaped) {
+    try {
+        sluice::Dict::parse("\"bad\\nkey\\u0001\": 1\n", "system/sphSchemes").allowOnly({"kernel"});
+        FAIL() << "an unknown key was accepted";
+    } catch (const sluice::CaseError& e) {
+        EXPECT_EQ(std::string(e.what()),
+                  "system/sphSchemes:1: key 'bad\\nkey\\x01': unknown key; valid keys: kernel");
+    }
+    EXPECT_EQ(sluice::CaseError(std::string(700, 'x')).what(), std::string(600, 'x') + "...");
+}
