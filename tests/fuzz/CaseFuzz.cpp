@@ -89,14 +89,19 @@ Outcome runOne(const std::string& text, int target, std::string* message) {
     } catch (const CaseError& e) {
         const std::string what = e.what();
         if (message) *message = what;
-        return what.find('\n') == std::string::npos ? Outcome::caseError : Outcome::multiLineCaseError;
+        if (what.find('\n') != std::string::npos) return Outcome::multiLineCaseError;
+        const bool control = std::any_of(what.begin(), what.end(), [](char c) {
+            return (static_cast<unsigned char>(c) < 0x20 && c != '\t') || c == 0x7f;
+        });
+        return control ? Outcome::controlCharacterCaseError : Outcome::caseError;
     }
 }
 
 void fuzzOne(const std::string& text, int target) {
     std::string message;
-    if (runOne(text, target, &message) == Outcome::multiLineCaseError)
-        throw std::logic_error("a CaseError message of more than one line: " + message);
+    const Outcome o = runOne(text, target, &message);
+    if (o == Outcome::multiLineCaseError || o == Outcome::controlCharacterCaseError)
+        throw std::logic_error("a CaseError message that is not one line: " + message);
 }
 
 // ---- Corpus ----
@@ -669,8 +674,8 @@ Summary fuzz(const std::vector<SeedFile>& corpus, const Options& options) {
     std::array<std::unordered_set<std::string>, targetCount> shapes;
     constexpr std::size_t poolLimit = 1000;            // inputs per target
     constexpr std::size_t poolInputLimit = 64 << 10;   // long inputs are made afresh, not kept and grown
-    std::size_t savedBugs = 0, savedMultiLine = 0;
-    std::unordered_set<std::string> multiLineShapes;   // a finding for the first multi-line message of each shape
+    std::size_t savedBugs = 0, savedMessages = 0;
+    std::unordered_set<std::string> messageShapes;   // a finding for the first bad message of each shape
 
     Summary summary;
     std::string input, message;
@@ -709,15 +714,17 @@ Summary fuzz(const std::vector<SeedFile>& corpus, const Options& options) {
             writeFile(file, input);
             return file.string();
         };
-        if (bug.empty() && outcome == Outcome::multiLineCaseError) {
-            ++summary.multiLineMessages;
-            if (savedMultiLine < 20 && multiLineShapes.insert(shapeOf(message, words)).second) {
-                ++savedMultiLine;
-                summary.findings.push_back(fmt::format("multi-line CaseError ({}): \"{}\"; input in {}",
+        const bool multiLine = outcome == Outcome::multiLineCaseError;
+        if (bug.empty() && (multiLine || outcome == Outcome::controlCharacterCaseError)) {
+            ++(multiLine ? summary.multiLineMessages : summary.controlCharMessages);
+            const char* what = multiLine ? "multi-line" : "control-character";
+            if (savedMessages < 20 && messageShapes.insert(shapeOf(message, words)).second) {
+                ++savedMessages;
+                summary.findings.push_back(fmt::format("{} CaseError ({}): \"{}\"; input in {}", what,
                                                        targetName(static_cast<int>(t)), escaped(message),
-                                                       save("multiline")));
+                                                       save(multiLine ? "multiline" : "controlchar")));
             }
-            if (options.multiLineIsBug) bug = "a CaseError message of more than one line: " + escaped(message);
+            if (options.oneLineMessages) bug = fmt::format("a {} CaseError message: {}", what, escaped(message));
         }
         if (!bug.empty()) {
             ++summary.bugs;
@@ -731,11 +738,6 @@ Summary fuzz(const std::vector<SeedFile>& corpus, const Options& options) {
         }
         if (outcome == Outcome::accepted) ++summary.accepted;
         else ++summary.caseErrors;
-        if (outcome != Outcome::accepted &&
-            std::any_of(message.begin(), message.end(), [](char c) {
-                return (static_cast<unsigned char>(c) < 0x20 && c != '\n' && c != '\t') || c == 0x7f;
-            }))
-            ++summary.controlCharMessages;
 
         const std::string shape = outcome == Outcome::accepted ? std::string("<accepted>") : shapeOf(message, words);
         if (shapes[t].insert(shape).second && input.size() <= poolInputLimit) {

@@ -21,7 +21,9 @@ constexpr int targetCount = 3;
 const char* targetName(int target);     // "controlDict", "sphSchemes", "physicalProperties"
 const char* shownName(int target);      // the name the readers report: "system/controlDict", ...
 
-enum class Outcome { accepted, caseError, multiLineCaseError };
+// A CaseError message must be one line: no '\n' (multiLine), and no other control character but a tab
+// (controlCharacter, as '\r' or the NUL of a truncated message).
+enum class Outcome { accepted, caseError, multiLineCaseError, controlCharacterCaseError };
 
 // Parses `text` with Dict::parse under the shown name of the target's file and runs the matching typed reader.
 // A CaseError is swallowed (its message, when `message` is given, is stored there); any other exception
@@ -29,7 +31,7 @@ enum class Outcome { accepted, caseError, multiLineCaseError };
 Outcome runOne(const std::string& text, int target, std::string* message = nullptr);
 
 // The fuzz target itself, as a libFuzzer LLVMFuzzerTestOneInput would call it: runOne, and a CaseError whose
-// message is not one line is thrown on as a std::logic_error.
+// message is not one line (a '\n' or another control character) is thrown on as a std::logic_error.
 void fuzzOne(const std::string& text, int target);
 
 struct SeedFile {
@@ -48,7 +50,7 @@ struct Options {
     std::uint64_t seed = 1;
     double timeoutSeconds = 1.0;                // per execution; beyond it the watchdog reports a hang and exits
     std::filesystem::path saveDir = "/tmp";     // where inputs of bugs, hangs and crashes are written
-    bool multiLineIsBug = false;                // count a CaseError message with a '\n' as a bug
+    bool oneLineMessages = true;                // a CaseError message with a '\n' or a control character is a bug
     bool verbose = false;                       // a progress line every 10% of the executions
 };
 
@@ -58,8 +60,8 @@ struct Summary {
     std::uint64_t accepted = 0;                 // inputs every check passed
     std::uint64_t caseErrors = 0;               // inputs rejected with a CaseError (multi-line ones included)
     std::uint64_t multiLineMessages = 0;        // CaseErrors whose message has a '\n'
-    std::uint64_t controlCharMessages = 0;      // CaseErrors whose message has another control character ('\r', NUL)
-    std::uint64_t bugs = 0;                     // other exceptions (and multi-line messages, if they are bugs)
+    std::uint64_t controlCharMessages = 0;      // CaseErrors whose message has another control character (not '\t')
+    std::uint64_t bugs = 0;                     // other exceptions, and messages not one line if oneLineMessages
     std::uint64_t poolSize = 0;                 // inputs kept for a new error-message shape
     std::uint64_t maxInputBytes = 0;
     double slowestSeconds = 0;                  // the slowest single execution

@@ -1,10 +1,11 @@
 // caseFuzzer: the mutation fuzzer of the case-dictionary readers, standalone (tests/fuzz/CaseFuzz.hpp).
 //
-//   caseFuzzer [-executions N] [-seed S] [-timeout SECONDS] [-save DIR] [-source DIR] [-multiLineIsBug] [-verbose]
+//   caseFuzzer [-executions N] [-seed S] [-timeout SECONDS] [-save DIR] [-source DIR] [-allowMultiLine] [-verbose]
 //   caseFuzzer -replay TARGET FILE...      # runs saved inputs; TARGET: controlDict, sphSchemes, physicalProperties
 //
 // Defaults: 1000000 executions, seed 1, timeout 1 s, save /tmp, source the tree it was built from (its tutorials/
-// and tests/fuzz/corpus/ are the seeds). -multiLineIsBug counts a CaseError message with a '\n' as a bug.
+// and tests/fuzz/corpus/ are the seeds). A CaseError message with a '\n' or a control character (a tab aside) is a
+// bug; -allowMultiLine only counts such messages.
 //
 // Prints one summary line; exits 0 when no bug was found, 1 on a bug (an exception other than sluice::CaseError),
 // 2 on a usage error, 3 on a hang (an execution over -timeout seconds, 1 by default); a crash or a sanitizer report
@@ -28,7 +29,7 @@ int usage(const char* message) {
     std::fprintf(stderr,
                  "caseFuzzer: %s\n"
                  "usage: caseFuzzer [-executions N] [-seed S] [-timeout SECONDS] [-save DIR] [-source DIR]\n"
-                 "                  [-multiLineIsBug] [-verbose]\n"
+                 "                  [-allowMultiLine] [-verbose]\n"
                  "       caseFuzzer -replay controlDict|sphSchemes|physicalProperties FILE...\n",
                  message);
     return 2;
@@ -55,9 +56,10 @@ int replay(int target, char** files, int count) {
         std::string message;
         try {
             const Outcome o = runOne(text.str(), target, &message);
-            const char* what = o == Outcome::accepted    ? "accepted"
-                               : o == Outcome::caseError ? "CaseError: "
-                                                         : "multi-line CaseError: ";
+            const char* what = o == Outcome::accepted           ? "accepted"
+                               : o == Outcome::caseError        ? "CaseError: "
+                               : o == Outcome::multiLineCaseError ? "multi-line CaseError: "
+                                                                  : "control-character CaseError: ";
             std::printf("%s: %s%s\n", files[k], what, message.c_str());
         } catch (const std::exception& e) {
             std::printf("%s: BUG: %s\n", files[k], e.what());
@@ -91,8 +93,8 @@ int main(int argc, char** argv) {
             options.saveDir = argv[++k];
         } else if (a == "-source" && hasValue) {
             source = argv[++k];
-        } else if (a == "-multiLineIsBug") {
-            options.multiLineIsBug = true;
+        } else if (a == "-allowMultiLine") {
+            options.oneLineMessages = false;
         } else if (a == "-verbose") {
             options.verbose = true;
         } else if (a == "-replay" && hasValue) {

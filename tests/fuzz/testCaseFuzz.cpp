@@ -20,6 +20,7 @@ std::string outcomeOf(const std::string& text, int target) {
         case Outcome::accepted: return "accepted";
         case Outcome::caseError: return "CaseError: " + message;
         case Outcome::multiLineCaseError: return "multi-line CaseError: " + message;
+        case Outcome::controlCharacterCaseError: return "control-character CaseError: " + message;
         }
     } catch (const std::exception& e) {
         return std::string("bug: ") + e.what();
@@ -63,6 +64,26 @@ TEST(CaseFuzz, BadSeedMessages) {
     EXPECT_EQ(outcomeOf("interaction: { scheme: riemann, eta: [3,\n", sphSchemes).rfind(
                   "CaseError: system/sphSchemes:2: malformed YAML: ", 0),
               0u);
+}
+
+// Inputs the fuzzer found whose message had a newline, before CaseError escaped what it echoes: a value or a key
+// with a newline, a block scalar, and yaml-cpp's own message for a NUL in a plain scalar (its plain scalars take
+// NUL for an escape character, and the message ends with the character after it).
+TEST(CaseFuzz, MessagesStayOneLine) {
+    const std::pair<const char*, const char*> inputs[] = {
+        {"endTime: \"a\\nb\"\n", "system/controlDict:1: key 'endTime': expected a number, got 'a\\nb'"},
+        {"endTime: |\n  1\n  2\n", "system/controlDict:1: key 'endTime': expected a number, got '1\\n2\\n'"},
+        {"\"a\\nb\": 1\n", "system/controlDict:1: key 'a\\nb': unknown key; valid keys: "},
+        {"endTime: \"a\\rb\"\n", "system/controlDict:1: key 'endTime': expected a number, got 'a\\rb'"},
+    };
+    for (const auto& [text, start] : inputs) {
+        const std::string outcome = outcomeOf(text, controlDict);
+        EXPECT_EQ(outcome.rfind(std::string("CaseError: ") + start, 0), 0u) << outcome;
+    }
+    const std::string nul = outcomeOf(std::string("a: \0\n", 5), controlDict);
+    EXPECT_EQ(nul.rfind("CaseError: system/controlDict:", 0), 0u) << nul;
+    EXPECT_NO_THROW(fuzzOne(std::string("a: \0\n", 5), controlDict));
+    EXPECT_NO_THROW(fuzzOne("\"a\\nb\": 1\n", sphSchemes));
 }
 
 // yaml-cpp 0.7 guards its recursion at a depth of 500: deeper nesting is a CaseError, not a stack overflow.
@@ -124,11 +145,13 @@ TEST(CaseFuzz, Deterministic) {
     EXPECT_EQ(a.accepted, b.accepted);
     EXPECT_EQ(a.caseErrors, b.caseErrors);
     EXPECT_EQ(a.multiLineMessages, b.multiLineMessages);
+    EXPECT_EQ(a.controlCharMessages, b.controlCharMessages);
     EXPECT_EQ(a.poolSize, b.poolSize);
     EXPECT_EQ(a.maxInputBytes, b.maxInputBytes);
 }
 
-// The CI pass: 20000 mutated inputs, no exception other than CaseError (a hang or a crash ends the process).
+// The CI pass: 20000 mutated inputs, no exception other than CaseError, every message one line (a hang or a
+// crash ends the process).
 TEST(CaseFuzz, ShortPass) {
     Options options;
     options.executions = 20000;
