@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <cmath>
 #include <fstream>
 #include <sstream>
 
@@ -104,11 +105,12 @@ std::vector<std::string> Dict::keys() const {
 
 template <class T> T Dict::get(const std::string& key) const {
     YAML::Node n = value(key);
+    T result{};
     try {
         if constexpr (std::is_same_v<T, bool>) {
             if (!n.IsScalar()) throw YAML::Exception(n.Mark(), "");
         }
-        return n.as<T>();
+        result = n.as<T>();
     } catch (const YAML::Exception&) {
         const char* expected = std::is_same_v<T, bool>          ? "true or false"
                                : std::is_floating_point_v<T>    ? "a number"
@@ -116,6 +118,10 @@ template <class T> T Dict::get(const std::string& key) const {
                                                                 : "a string";
         fail(key, fmt::format("expected {}, got '{}'", expected, n.IsScalar() ? n.Scalar() : "a list or dictionary"));
     }
+    // .inf and .nan are YAML numbers, but no case quantity is infinite or undefined.
+    if constexpr (std::is_floating_point_v<T>)
+        if (!std::isfinite(result)) fail(key, fmt::format("expected a finite number, got '{}'", n.Scalar()));
+    return result;
 }
 template double Dict::get<double>(const std::string&) const;
 template int Dict::get<int>(const std::string&) const;
@@ -138,7 +144,10 @@ std::vector<double> Dict::numbers(const std::string& key, std::size_t count) con
     std::vector<double> out;
     try {
         if (!n.IsSequence()) throw YAML::Exception(n.Mark(), "");
-        for (const auto& x : n) out.push_back(x.as<double>());
+        for (const auto& x : n) {
+            out.push_back(x.as<double>());
+            if (!std::isfinite(out.back())) throw YAML::Exception(n.Mark(), "");
+        }
     } catch (const YAML::Exception&) {
         fail(key, fmt::format("expected a list of {} numbers, as [{}]", count, count == 2 ? "0, 1" : "0, 1, 2"));
     }

@@ -151,7 +151,9 @@ TEST(DictErrors, PositiveRefusesZeroNegativeAndNaN) {
               "system/sphSchemes:1: key 'dx': must be positive, got -0.01");
     EXPECT_EQ(errorOf([] { parsed("dx: 0\n").positive("dx"); }), "system/sphSchemes:1: key 'dx': must be positive, got 0");
     EXPECT_EQ(errorOf([] { parsed("dx: .nan\n").positive("dx"); }),
-              "system/sphSchemes:1: key 'dx': must be positive, got nan");
+              "system/sphSchemes:1: key 'dx': expected a finite number, got '.nan'");
+    EXPECT_EQ(errorOf([] { parsed("endTime: .inf\n").get<double>("endTime"); }),
+              "system/sphSchemes:1: key 'endTime': expected a finite number, got '.inf'");
     EXPECT_EQ(parsed("dx: 1e-3\n").positive("dx"), 1e-3);
 }
 
