@@ -126,13 +126,13 @@ pid=$!
 before=$(ls "$work/long" | grep -cE '^[0-9.]+$')
 for k in $(seq 600); do [ "$(ls "$work/long" | grep -cE '^[0-9.]+$')" -gt "$before" ] && break; sleep 0.1; done
 sed -i 's/^writeInterval:.*/writeInterval: 0.25/' "$work/long/system/controlDict"
-sleep 1
+quarterWritten() { ls "$work/long" | grep -qE '\.(25|75)$'; }
+for k in $(seq 600); do quarterWritten && break; sleep 0.1; done   # up to 60 s on a loaded machine
 sed -i 's/^stopAt:.*/stopAt: writeNow/' "$work/long/system/controlDict"
 wait $pid; rc=$?
 check "stopAt writeNow edited in while running stops the run cleanly" test $rc -eq 0
 check "the log says it stopped for stopAt writeNow" grep -q "Stopped: stopAt writeNow" "$work/long/log"
 check "a writeInterval edited in takes effect" grep -q "writeInterval 0.25" "$work/long/log"
-quarterWritten() { ls "$work/long" | grep -qE '\.(25|75)$'; }
 check "times on the new quarter grid are written" quarterWritten
 
 # SIGKILL at random instants, many of them during writes (a write every 0.02 s of simulated time): the latest
