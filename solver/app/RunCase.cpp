@@ -198,8 +198,7 @@ template <int D> int run(const fs::path& caseDir, const ControlDict& control, co
             purged.push_back(written.front());
             written.pop_front();
         }
-        writeSeries(caseDir, purged);   // first: a stop between the two steps leaves a series of existing times
-        for (const auto& old : purged) removeTimeDirectory(caseDir, old);
+        removeTimes(caseDir, purged);   // rewrites the series, then removes what purgeWrite lets go
         fmt::print(log, "Writing time {} (step {})\n", name, sim.step());
     };
 

@@ -420,13 +420,18 @@ void writeTimeDirectory(const fs::path& caseDir, const std::string& name, const 
     fs::remove_all(old, ec);
 }
 
-void removeTimeDirectory(const fs::path& caseDir, const std::string& name) {
-    const fs::path doomed = caseDir / (name + ".removed");
-    std::error_code ec;
-    fs::remove_all(doomed, ec);
-    fs::rename(caseDir / name, doomed, ec);   // atomically out of the list of times, then at leisure
-    if (ec) throw std::runtime_error(fmt::format("{}: cannot remove the directory: {}", (caseDir / name).string(), ec.message()));
-    fs::remove_all(doomed, ec);
+void removeTimes(const fs::path& caseDir, const std::vector<std::string>& names) {
+    writeSeries(caseDir, names);
+    for (const auto& name : names) {
+        const fs::path doomed = caseDir / (name + ".removed");
+        std::error_code ec;
+        fs::remove_all(doomed, ec);
+        fs::rename(caseDir / name, doomed, ec);   // atomically out of the list of times, then at leisure
+        if (ec)
+            throw std::runtime_error(
+                fmt::format("{}: cannot remove the directory: {}", (caseDir / name).string(), ec.message()));
+        fs::remove_all(doomed, ec);
+    }
 }
 
 template <int D> TimeState<D> readTimeDirectory(const fs::path& dir) {

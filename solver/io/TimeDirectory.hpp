@@ -33,8 +33,9 @@ template <int D> struct TimeState {
 template <int D>
 void writeTimeDirectory(const std::filesystem::path& caseDir, const std::string& name, const TimeState<D>& state);
 
-// Removes <caseDir>/<name> so that no reader ever sees it half removed (it is renamed first).
-void removeTimeDirectory(const std::filesystem::path& caseDir, const std::string& name);
+// Removes time directories so that nothing on disk is ever inconsistent: the series is rewritten without them
+// first, then each is renamed out of the list of times and deleted.
+void removeTimes(const std::filesystem::path& caseDir, const std::vector<std::string>& names);
 
 // Reads <dir>/particles.vtp and <dir>/time. Throws CaseError naming the file when it is missing or unreadable,
 // or when the particles are not `D`-dimensional (a z coordinate in a 2-D case).

@@ -50,8 +50,7 @@ int main(int argc, char** argv) {
             std::vector<std::string> removed;
             for (const auto& [t, name] : times)
                 if (t > after) removed.push_back(name);
-            sluice::writeSeries(caseDir, removed);
-            for (const auto& name : removed) sluice::removeTimeDirectory(caseDir, name);
+            sluice::removeTimes(caseDir, removed);
             return 0;
         }
         const int dimension = args.has("check") ? sluice::PhysicalProperties::read(caseDir).dimension : 0;
