@@ -19,7 +19,8 @@ find_package(yaml-cpp REQUIRED)
 find_package(TBB REQUIRED)
 find_package(fmt REQUIRED)
 # Debian 12's VTK fails a bare find_package(VTK): name the components used.
-find_package(VTK 9 REQUIRED COMPONENTS CommonCore CommonDataModel IOXML IOGeometry)
+find_package(VTK 9 REQUIRED COMPONENTS CommonCore CommonDataModel CommonTransforms IOXML IOGeometry
+             FiltersCore FiltersGeneral FiltersSources)
 
 add_compile_options(-Wall -Wextra)
 if(CMAKE_BUILD_TYPE STREQUAL "Release")

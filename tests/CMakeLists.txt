@@ -10,8 +10,10 @@ add_executable(unitTests
   unit/testDict.cpp
   unit/testTimeDirectory.cpp
   unit/testParticleGenerator.cpp
+  unit/testStlRegions.cpp
 )
-target_link_libraries(unitTests PRIVATE sluice sluiceParticleGenerator GTest::gtest_main)
+target_link_libraries(unitTests PRIVATE sluice sluiceParticleGenerator GTest::gtest_main
+                      VTK::FiltersSources VTK::IOGeometry)
 gtest_discover_tests(unitTests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 
 # Physics tests, sized for CI: each runs a short case and compares with an exact solution.

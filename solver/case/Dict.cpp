@@ -198,10 +198,14 @@ std::string Dict::choiceOr(const std::string& key, std::initializer_list<const c
 }
 
 void Dict::allowOnly(std::initializer_list<const char*> validKeys) const {
+    allowOnly(std::vector<std::string>(validKeys.begin(), validKeys.end()));
+}
+
+void Dict::allowOnly(const std::vector<std::string>& validKeys) const {
     for (const auto& k : keys()) {
         bool ok = false;
-        for (const char* v : validKeys) ok = ok || k == v;
-        if (!ok) fail(k, fmt::format("unknown key; valid keys: {}", joined(validKeys)));
+        for (const auto& v : validKeys) ok = ok || k == v;
+        if (!ok) fail(k, fmt::format("unknown key; valid keys: {}", fmt::join(validKeys, ", ")));
     }
 }
 

@@ -43,6 +43,7 @@ public:
 
     // Every key present must be one of these; otherwise names the first unknown one and the valid ones.
     void allowOnly(std::initializer_list<const char*> validKeys) const;
+    void allowOnly(const std::vector<std::string>& validKeys) const;
 
     [[noreturn]] void fail(const std::string& key, const std::string& message) const;
     [[noreturn]] void failHere(const std::string& message) const;   // about this dictionary itself

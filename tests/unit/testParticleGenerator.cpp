@@ -1,43 +1,13 @@
 // sluiceParticles' primitives: the fluid volume (count x dx^d) of a box, a circle and a sphere against the exact
 // volume, tank walls in the requested layers at the lattice's distances, the hydrostatic initial density, and
 // the one-line errors of system/particleDict.
-#include "ParticleGenerator.hpp"
-
-#include <gtest/gtest.h>
+#include "GeneratorFixture.hpp"
 
 #include <cmath>
-#include <fstream>
 #include <numbers>
 
 using namespace sluice;
-namespace fs = std::filesystem;
 
-namespace {
-
-class Generator : public ::testing::Test {
-protected:
-    fs::path dir = fs::temp_directory_path() / ("sluiceGenerator." + std::to_string(::getpid()));
-    void SetUp() override { fs::create_directories(dir / "system"), fs::create_directories(dir / "constant"); }
-    void TearDown() override { fs::remove_all(dir); }
-    void write(int dimension, const std::string& particleDict) {
-        const std::string g = dimension == 2 ? "[0, -9.81]" : "[0, 0, -9.81]";
-        std::ofstream(dir / "constant/physicalProperties")
-            << "dimension: " << dimension << "\ngravity: " << g
-            << "\nfluids:\n  water: { rho0: 1000, eos: { type: linear, c0: 20 } }\nwalls:\n  tank: {}\n";
-        std::ofstream(dir / "system/particleDict") << particleDict;
-    }
-    std::string error(int dimension, const std::string& particleDict) {
-        write(dimension, particleDict);
-        try {
-            dimension == 2 ? (void)generateParticles<2>(dir) : (void)generateParticles<3>(dir);
-        } catch (const CaseError& e) {
-            return e.what();
-        }
-        return "";
-    }
-};
-
-} // namespace
 
 TEST_F(Generator, BoxHoldsExactlyItsLatticePoints) {
     write(2, "dx: 0.01\nregions:\n  - { type: box, fluid: water, min: [0, 0], max: [1.2, 0.6] }\n");
@@ -94,7 +64,7 @@ TEST_F(Generator, ErrorsNameFileLineAndKey) {
     const std::string box = "  - { type: box, fluid: water, min: [0, 0], max: [1, 1] }\n";
     EXPECT_EQ(error(2, "dx: -0.1\nregions:\n" + box), "system/particleDict:1: key 'dx': must be positive, got -0.1");
     EXPECT_EQ(error(2, "dx: 0.1\nregions:\n  - { type: cube, fluid: water }\n"),
-              "system/particleDict:3: key 'regions[0].type': unknown type 'cube'; valid types: box, sphere, cylinder, tank");
+              "system/particleDict:3: key 'regions[0].type': unknown type 'cube'; valid types: box, sphere, cylinder, polygon, stl, tank");
     EXPECT_EQ(error(2, "dx: 0.1\nregions:\n  - { type: box, fluid: oil, min: [0, 0], max: [1, 1] }\n"),
               "system/particleDict:3: key 'regions[0].fluid': no fluid 'oil' in constant/physicalProperties; valid "
               "fluids: water");
@@ -105,10 +75,37 @@ TEST_F(Generator, ErrorsNameFileLineAndKey) {
               "this region (limit 2e+08); is the spacing right?");
     EXPECT_EQ(error(2, "dx: 0.1\nregions:\n  - { type: box, wall: tank, min: [0, 0], max: [1, 1] }\n"),
               "system/particleDict:2: key 'regions': no region gives fluid particles");
-    EXPECT_EQ(error(2, "dx: 0.1\nregions:\n" + box + box),
-              "system/particleDict:2: key 'regions': fluid particle at [0.05, 0.05] lies within dx/2 of a fluid "
-              "particle: fluid regions overlap");
-    EXPECT_EQ(error(2, "dx: 0.1\nregions:\n" + box + "  - { type: box, wall: tank, min: [0.5, 0.5], max: [0.7, 0.7] }\n"),
+    EXPECT_EQ(error(2, "dx: 0.1\nregions:\n  - { type: box, wall: tank, min: [0.5, 0.5], max: [0.7, 0.7] }\n" + box),
               "system/particleDict:2: key 'regions': fluid particle at [0.55, 0.55] lies within dx/2 of a wall "
-              "particle: fluid and wall regions overlap");
+              "particle: fluid and wall regions overlap (a wall region listed after the fluid cuts the fluid out)");
+    EXPECT_EQ(error(2, "dx: 0.1\nregions:\n  - { type: box, fluid: water, layers: 2, min: [0, 0], max: [1, 1] }\n"),
+              "system/particleDict:3: key 'regions[0].layers': only a wall region has layers");
+    EXPECT_EQ(error(2, "dx: 0.1\nregions:\n  - { type: box, wall: tank, layers: 2, min: [0, 0], max: [1, 1] }\n"),
+              "system/particleDict:3: wall layers lie on one side of the surface: give 'side: inside' or 'side: "
+              "outside' in 'regions[0]'");
+    EXPECT_EQ(error(2, "dx: 0.1\nregions:\n" + box + "  - { type: sphere, cut: true, centre: [5, 5], radius: 1 }\n"),
+              "system/particleDict:4: key 'regions[1].cut': this cut region removes no fluid particle");
+    EXPECT_EQ(error(2, "dx: 0.1\nregions:\n  - { type: box, fluid: water, wall: tank, min: [0, 0], max: [1, 1] }\n"),
+              "system/particleDict:3: a region gives exactly one of 'fluid: NAME', 'wall: NAME' or 'cut: true' in "
+              "'regions[0]'");
+    EXPECT_EQ(error(2, "dx: 0.1\nregions:\n  - { type: box, fluid: water, file: a.stl, min: [0, 0], max: [1, 1] }\n"),
+              "system/particleDict:3: key 'regions[0].file': unknown key; valid keys: type, fluid, wall, cut, layers, "
+              "side, hydrostatic, velocity, initialFlow, min, max");
+}
+
+TEST_F(Generator, LaterRegionsReplaceEarlierFluid) {
+    // A second fluid box over the first replaces it (no doubled particles); a wall box inside the fluid removes
+    // the fluid it covers; a cut removes the fluid inside a circle.
+    const std::string box = "  - { type: box, fluid: water, min: [0, 0], max: [1, 1] }\n";
+    write(2, "dx: 0.1\nregions:\n" + box + box);
+    EXPECT_EQ(generateParticles<2>(dir).particles.nFluid, 100u);
+    write(2, "dx: 0.1\nregions:\n" + box + "  - { type: box, wall: tank, min: [0.5, 0.5], max: [0.7, 0.7] }\n");
+    const auto walled = generateParticles<2>(dir);
+    EXPECT_EQ(walled.particles.nFluid, 96u);
+    EXPECT_EQ(walled.particles.nWall(), 4u);
+    write(2, "dx: 0.1\nregions:\n" + box + "  - { type: sphere, cut: true, centre: [0.5, 0.5], radius: 0.2 }\n");
+    const auto cut = generateParticles<2>(dir);
+    for (std::size_t i = 0; i < cut.particles.nFluid; ++i)
+        EXPECT_GT((cut.particles.pos[i] - Vec<2>(0.5, 0.5)).norm(), 0.2);
+    EXPECT_EQ(cut.particles.nFluid, 100u - 12u);   // the lattice points (0.05 + 0.1 k) within 0.2 of the centre
 }

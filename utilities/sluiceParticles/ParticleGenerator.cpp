@@ -1,8 +1,14 @@
 #include "ParticleGenerator.hpp"
 
-#include <fmt/format.h>
+#include "Shapes.hpp"
 
+#include <fmt/format.h>
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
 #include <cmath>
+#include <functional>
 #include <numbers>
 
 namespace sluice {
@@ -13,51 +19,22 @@ namespace {
 
 // More particles than this is almost surely a wrong spacing; say so before allocating.
 constexpr double maxParticles = 2.0e8;
+// A region's particles replace earlier fluid closer than this (in dx) to its shape: that fluid would sit closer
+// than half a spacing to the new particles. Just under 1/2, so that fluid on the same lattice, dx/2 from the
+// surface, stays even when the surface comes from an STL file in single precision.
+constexpr double clearance = 0.499;
 
 template <int D> Vec<D> vec(const std::vector<double>& v) {
     Vec<D> out;
-    for (int k = 0; k < D; ++k) out[k] = v[k];
+    for (int k = 0; k < D; ++k) out[k] = v[static_cast<std::size_t>(k)];
     return out;
 }
 
-// A shape: an inside test and a bounding box to lay the lattice over.
-template <int D> struct Shape {
-    Vec<D> lo, hi;
-    std::function<bool(const Vec<D>&)> inside;
+template <int D> struct Seed {
+    Vec<D> pos, vel;
+    double rho;
+    int body;   // < 0: fluid
 };
-
-template <int D> Shape<D> readShape(const Dict& r, const std::string& type) {
-    const auto n = static_cast<std::size_t>(D);
-    if (type == "box") {
-        const Vec<D> lo = vec<D>(r.numbers("min", n)), hi = vec<D>(r.numbers("max", n));
-        for (int k = 0; k < D; ++k)
-            if (!(hi[k] > lo[k])) r.fail("max", fmt::format("must exceed min on every axis (axis {})", "xyz"[k]));
-        return {lo, hi, [lo, hi](const Vec<D>& x) { return (x.array() >= lo.array()).all() && (x.array() <= hi.array()).all(); }};
-    }
-    const Vec<D> c = vec<D>(r.numbers("centre", n));
-    const double radius = r.positive("radius");
-    if (type == "sphere")
-        return {c.array() - radius, c.array() + radius,
-                [c, radius](const Vec<D>& x) { return (x - c).squaredNorm() <= radius * radius; }};
-    // cylinder: a circle in 2-D; in 3-D an axis (x, y or z) and a length from the centre of its base
-    if constexpr (D == 2) {
-        return {c.array() - radius, c.array() + radius,
-                [c, radius](const Vec<D>& x) { return (x - c).squaredNorm() <= radius * radius; }};
-    } else {
-        const std::string axis = r.choiceOr("axis", {"x", "y", "z"}, "z");
-        const int a = axis[0] - 'x';
-        const double length = r.positive("length");
-        Vec<D> lo = c.array() - radius, hi = c.array() + radius;
-        lo[a] = c[a];
-        hi[a] = c[a] + length;
-        return {lo, hi, [c, radius, a, length](const Vec<D>& x) {
-                    Vec<D> d = x - c;
-                    const double along = d[a];
-                    d[a] = 0;
-                    return along >= 0 && along <= length && d.squaredNorm() <= radius * radius;
-                }};
-    }
-}
 
 template <int D> void checkCount(const Dict& r, const Vec<D>& lo, const Vec<D>& hi, double dx) {
     double count = 1;
@@ -67,27 +44,165 @@ template <int D> void checkCount(const Dict& r, const Vec<D>& lo, const Vec<D>& 
                                    "is the spacing right?", dx, count, maxParticles));
 }
 
-// Lattice points lo + (k + 1/2) dx, k = first..last per axis.
-template <int D, class F>
-void forEachLatticePoint(const Vec<D>& lo, const std::array<long, D>& first, const std::array<long, D>& last,
-                         double dx, F&& f) {
-    std::array<long, D> k = first;
-    while (true) {
-        Vec<D> x;
-        for (int a = 0; a < D; ++a) x[a] = lo[a] + (static_cast<double>(k[a]) + 0.5) * dx;
-        f(x);
-        int a = 0;
-        while (a < D && ++k[a] > last[a]) k[a] = first[a], ++a;
-        if (a == D) return;
-    }
+// Scans the lattice lo + (k + 1/2) dx, 0 <= k < count, row by row along x: `row(first, n, out)` appends the
+// points it keeps of the row of n points starting at `first`. Slabs along the last axis are scanned in parallel
+// and joined in order, so the points come in the same order whatever the thread count.
+template <int D, class Row>
+std::vector<Vec<D>> scanLattice(const Vec<D>& lo, const std::array<long, D>& count, double dx, const Row& row) {
+    for (int a = 0; a < D; ++a)
+        if (count[a] <= 0) return {};
+    std::vector<std::vector<Vec<D>>> slabs(static_cast<std::size_t>(count[D - 1]));
+    tbb::parallel_for(tbb::blocked_range<long>(0, count[D - 1]), [&](const tbb::blocked_range<long>& range) {
+        for (long s = range.begin(); s != range.end(); ++s) {
+            std::array<long, D> k{};
+            k[D - 1] = s;
+            while (true) {
+                Vec<D> first;
+                for (int a = 0; a < D; ++a) first[a] = lo[a] + (static_cast<double>(k[a]) + 0.5) * dx;
+                row(first, count[0], slabs[static_cast<std::size_t>(s)]);
+                int a = 1;
+                while (a < D - 1 && ++k[a] >= count[a]) k[a] = 0, ++a;
+                if (a >= D - 1) break;
+            }
+        }
+    });
+    std::vector<Vec<D>> points;
+    for (auto& slab : slabs) points.insert(points.end(), slab.begin(), slab.end());
+    return points;
 }
 
-template <int D> struct Builder {
-    double dx;
-    std::vector<Vec<D>> fluidPos, fluidVel, wallPos;
-    std::vector<double> fluidRho;
-    std::vector<int> wallBody;
-};
+// The lattice points that `keep(x)` accepts.
+template <int D, class Keep>
+std::vector<Vec<D>> latticePoints(const Vec<D>& lo, const std::array<long, D>& count, double dx, const Keep& keep) {
+    return scanLattice<D>(lo, count, dx, [&](Vec<D> x, long n, std::vector<Vec<D>>& out) {
+        for (long k = 0; k < n; ++k) {
+            x[0] = lo[0] + (static_cast<double>(k) + 0.5) * dx;
+            if (keep(x)) out.push_back(x);
+        }
+    });
+}
+
+// The lattice points whose signed distance d to a shape `keep(d)` accepts, where keep depends only on the sign of
+// d once |d| > reach. A distance to an STL surface costs tens of microseconds, so it is evaluated only near the
+// surface: the distance changes by at most dx from one point of a row to the next, so after a point at |d| the
+// next (|d| - reach) / dx points lie beyond reach on the same side, and their bound |d| - m dx is passed instead.
+template <int D, class Keep>
+std::vector<Vec<D>> shapePoints(const Vec<D>& lo, const std::array<long, D>& count, double dx,
+                                const std::function<double(const Vec<D>&)>& distance, double reach, const Keep& keep) {
+    return scanLattice<D>(lo, count, dx, [&](Vec<D> x, long n, std::vector<Vec<D>>& out) {
+        double known = 0;
+        long knownAt = 0, boundUntil = -1;
+        for (long k = 0; k < n; ++k) {
+            x[0] = lo[0] + (static_cast<double>(k) + 0.5) * dx;
+            double d;
+            if (k <= boundUntil) {
+                d = std::copysign(std::abs(known) - static_cast<double>(k - knownAt) * dx, known);
+            } else {
+                d = known = distance(x);
+                knownAt = k;
+                boundUntil = k + static_cast<long>(std::max(0.0, (std::abs(d) - reach) / dx));
+            }
+            if (keep(d)) out.push_back(x);
+        }
+    });
+}
+
+// The lattice over [lo, hi]: points from lo + dx/2 up to the last one not beyond hi.
+template <int D> std::array<long, D> latticeCount(const Vec<D>& lo, const Vec<D>& hi, double dx) {
+    std::array<long, D> count;
+    for (int a = 0; a < D; ++a) count[a] = static_cast<long>(std::ceil((hi[a] - lo[a]) / dx - 0.5 - 1e-9)) + 1;
+    return count;
+}
+
+// Removes the earlier fluid that `claims` takes; returns how many particles it removed.
+template <int D, class Claims> std::size_t removeFluid(std::vector<Seed<D>>& seeds, const Claims& claims) {
+    std::vector<char> gone(seeds.size());
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, seeds.size()), [&](const auto& range) {
+        for (std::size_t i = range.begin(); i != range.end(); ++i)
+            gone[i] = seeds[i].body < 0 && claims(seeds[i].pos);
+    });
+    std::size_t kept = 0;
+    for (std::size_t i = 0; i < seeds.size(); ++i)
+        if (!gone[i]) seeds[kept++] = seeds[i];
+    const std::size_t removed = seeds.size() - kept;
+    seeds.resize(kept);
+    return removed;
+}
+
+int wallBody(const Dict& r, const PhysicalProperties& physics) {
+    const std::string wall = r.get<std::string>("wall");
+    const int body = physics.wallIndex(wall);
+    if (body < 0) r.fail("wall", fmt::format("no wall '{}' in constant/physicalProperties 'walls'", wall));
+    return body;
+}
+
+// A tank: `layers` of wall particles outside the box [min, max], but for its open faces.
+template <int D> std::vector<Vec<D>> tankWalls(const Dict& r, double dx, std::function<bool(const Vec<D>&)>& shell) {
+    r.allowOnly({"type", "wall", "min", "max", "layers", "open"});
+    const Vec<D> lo = vec<D>(r.numbers("min", static_cast<std::size_t>(D))), hi = vec<D>(r.numbers("max", static_cast<std::size_t>(D)));
+    const int layers = r.getOr<int>("layers", 3);
+    if (layers < 1) r.fail("layers", fmt::format("must be at least 1, got {}", layers));
+    std::array<bool, 2 * D> open{};
+    if (r.has("open"))
+        for (const auto& face : r.names("open")) {
+            int f = -1;
+            for (int a = 0; a < D; ++a) {
+                if (face == fmt::format("{}min", "xyz"[a])) f = 2 * a;
+                if (face == fmt::format("{}max", "xyz"[a])) f = 2 * a + 1;
+            }
+            if (f < 0) r.fail("open", fmt::format("unknown face '{}'; valid faces: {}", face,
+                                                  D == 2 ? "xmin, xmax, ymin, ymax" : "xmin, xmax, ymin, ymax, zmin, zmax"));
+            open[f] = true;
+        }
+    const Vec<D> outerLo = lo.array() - layers * dx, outerHi = hi.array() + layers * dx;
+    checkCount<D>(r, outerLo, outerHi, dx);
+    shell = [=](const Vec<D>& x) {
+        bool outside = false;
+        for (int a = 0; a < D; ++a) {
+            if (x[a] < outerLo[a] || x[a] > outerHi[a]) return false;
+            if ((x[a] < lo[a] && open[2 * a]) || (x[a] > hi[a] && open[2 * a + 1])) return false;
+            outside = outside || x[a] < lo[a] || x[a] > hi[a];
+        }
+        return outside;
+    };
+    std::array<long, D> count;
+    for (int a = 0; a < D; ++a) count[a] = std::llround((hi[a] - lo[a]) / dx) + 2 * layers;
+    return latticePoints<D>(outerLo, count, dx, shell);
+}
+
+template <int D>
+void setFluidState(const Dict& r, const PhysicalProperties& physics, const Vec<D>& g, double dx,
+                   std::vector<Seed<D>>& seeds, std::size_t first) {
+    const EquationOfState eos = physics.equationOfState();
+    if (r.has("velocity")) {
+        const Vec<D> u = vec<D>(r.numbers("velocity", static_cast<std::size_t>(D)));
+        for (std::size_t i = first; i < seeds.size(); ++i) seeds[i].vel = u;
+    }
+    if (r.has("initialFlow")) {
+        const Dict flow = r.sub("initialFlow");
+        flow.allowOnly({"type", "U", "L"});
+        flow.choice("type", {"taylorGreen"});
+        if constexpr (D != 2) flow.fail("type", "taylorGreen is a 2-D flow");
+        const double U = flow.positive("U"), L = flow.positiveOr("L", 1.0), k = 2 * std::numbers::pi / L;
+        for (std::size_t i = first; i < seeds.size(); ++i) {
+            const double x = seeds[i].pos[0], y = seeds[i].pos[1];
+            seeds[i].vel[0] = -U * std::cos(k * x) * std::sin(k * y);
+            seeds[i].vel[1] = U * std::sin(k * x) * std::cos(k * y);
+            const double p = -0.25 * physics.rho0 * U * U * (std::cos(2 * k * x) + std::cos(2 * k * y));
+            seeds[i].rho = eos.density(eos.backgroundPressure() + p);
+        }
+    }
+    if (r.getOr<bool>("hydrostatic", false)) {
+        const double gn = g.norm();
+        if (gn == 0) r.fail("hydrostatic", "needs a non-zero gravity in constant/physicalProperties");
+        const Vec<D> up = -g / gn;
+        double surface = -1e300;
+        for (std::size_t i = first; i < seeds.size(); ++i) surface = std::max(surface, up.dot(seeds[i].pos));
+        surface += 0.5 * dx;
+        for (std::size_t i = first; i < seeds.size(); ++i)
+            seeds[i].rho = eos.density(eos.backgroundPressure() + physics.rho0 * gn * (surface - up.dot(seeds[i].pos)));
+    }
+}
 
 } // namespace
 
@@ -98,135 +213,105 @@ template <int D> GeneratedCase<D> generateParticles(const fs::path& caseDir) {
     const Dict dict = Dict::read(caseDir / "system/particleDict", "system/particleDict");
     dict.allowOnly({"dx", "regions"});
     const double dx = dict.positive("dx");
-    const EquationOfState eos = physics.equationOfState();
     Vec<D> g;
     for (int k = 0; k < D; ++k) g[k] = physics.gravity[k];
 
     if (!dict.has("regions")) dict.failHere("missing key 'regions' (a list of regions)");
-    const Dict::List regions = dict.list("regions");
-    Builder<D> b{dx, {}, {}, {}, {}, {}};
-    for (const Dict& r : regions) {
-        const std::string type = r.choice("type", {"box", "sphere", "cylinder", "tank"});
-        const std::size_t before = b.fluidPos.size() + b.wallPos.size();
+    std::vector<Seed<D>> seeds;
+    for (const Dict& r : dict.list("regions")) {
+        const std::string type = r.choice("type", {"box", "sphere", "cylinder", "polygon", "stl", "tank"});
+        std::vector<Vec<D>> points;
+        int body = -1;
         if (type == "tank") {
-            r.allowOnly({"type", "wall", "min", "max", "layers", "open"});
-            const std::string wall = r.get<std::string>("wall");
-            const int body = physics.wallIndex(wall);
-            if (body < 0) r.fail("wall", fmt::format("no wall '{}' in constant/physicalProperties 'walls'", wall));
-            const Vec<D> lo = vec<D>(r.numbers("min", static_cast<std::size_t>(D))), hi = vec<D>(r.numbers("max", static_cast<std::size_t>(D)));
-            const int layers = r.getOr<int>("layers", 3);
-            if (layers < 1) r.fail("layers", fmt::format("must be at least 1, got {}", layers));
-            std::array<bool, 2 * D> open{};
-            if (r.has("open"))
-                for (const auto& face : r.names("open")) {
-                    int f = -1;
-                    for (int a = 0; a < D; ++a) {
-                        if (face == fmt::format("{}min", "xyz"[a])) f = 2 * a;
-                        if (face == fmt::format("{}max", "xyz"[a])) f = 2 * a + 1;
-                    }
-                    if (f < 0) r.fail("open", fmt::format("unknown face '{}'; valid faces: {}", face,
-                                                          D == 2 ? "xmin, xmax, ymin, ymax" : "xmin, xmax, ymin, ymax, zmin, zmax"));
-                    open[f] = true;
-                }
-            checkCount<D>(r, lo.array() - layers * dx, hi.array() + layers * dx, dx);
-            std::array<long, D> first, last;
-            for (int a = 0; a < D; ++a) {
-                first[a] = -layers;
-                last[a] = static_cast<long>(std::llround((hi[a] - lo[a]) / dx)) - 1 + layers;
-            }
-            forEachLatticePoint<D>(lo, first, last, dx, [&](const Vec<D>& x) {
-                bool outside = false;
-                for (int a = 0; a < D; ++a) {
-                    if ((x[a] < lo[a] && open[2 * a]) || (x[a] > hi[a] && open[2 * a + 1])) return;
-                    outside = outside || x[a] < lo[a] || x[a] > hi[a];
-                }
-                if (!outside) return;
-                b.wallPos.push_back(x);
-                b.wallBody.push_back(body);
-            });
+            body = wallBody(r, physics);
+            std::function<bool(const Vec<D>&)> shell;
+            points = tankWalls<D>(r, dx, shell);
+            removeFluid(seeds, shell);
         } else {
-            r.allowOnly({"type", "fluid", "wall", "min", "max", "centre", "radius", "axis", "length", "hydrostatic",
-                         "velocity", "initialFlow"});
-            const bool isFluid = r.has("fluid");
-            if (isFluid == r.has("wall")) r.failHere("a region gives exactly one of 'fluid: NAME' or 'wall: NAME'");
-            int body = -1;
-            if (isFluid) {
-                const std::string fluid = r.get<std::string>("fluid");
-                if (fluid != physics.fluidName)
-                    r.fail("fluid", fmt::format("no fluid '{}' in constant/physicalProperties; valid fluids: {}", fluid,
-                                                physics.fluidName));
-            } else {
-                body = physics.wallIndex(r.get<std::string>("wall"));
-                if (body < 0) r.fail("wall", fmt::format("no wall '{}' in constant/physicalProperties 'walls'",
-                                                         r.get<std::string>("wall")));
+            r.allowOnly(shapeKeys(type));
+            const bool isFluid = r.has("fluid"), isWall = r.has("wall"), isCut = r.getOr<bool>("cut", false);
+            if (int(isFluid) + int(isWall) + int(r.has("cut")) != 1)
+                r.failHere("a region gives exactly one of 'fluid: NAME', 'wall: NAME' or 'cut: true'");
+            if (r.has("cut") && !isCut) r.fail("cut", "a cut region says 'cut: true'");
+            if (isFluid && r.get<std::string>("fluid") != physics.fluidName)
+                r.fail("fluid", fmt::format("no fluid '{}' in constant/physicalProperties; valid fluids: {}",
+                                            r.get<std::string>("fluid"), physics.fluidName));
+            if (isWall) body = wallBody(r, physics);
+            if (!isFluid)
+                for (const char* key : {"hydrostatic", "velocity", "initialFlow"})
+                    if (r.has(key)) r.fail(key, "only a fluid region has an initial state");
+            if (!isWall)
+                for (const char* key : {"layers", "side"})
+                    if (r.has(key)) r.fail(key, "only a wall region has layers");
+            int layers = 0;
+            bool outside = false;
+            if (r.has("layers")) {
+                layers = r.get<int>("layers");
+                if (layers < 1) r.fail("layers", fmt::format("must be at least 1, got {}", layers));
+                if (!r.has("side")) r.failHere("wall layers lie on one side of the surface: give 'side: inside' or 'side: outside'");
+                outside = r.choice("side", {"inside", "outside"}) == "outside";
+            } else if (r.has("side")) {
+                r.fail("side", "needs 'layers: N' (without layers the wall fills the shape)");
             }
-            const Shape<D> shape = readShape<D>(r, type);
-            checkCount<D>(r, shape.lo, shape.hi, dx);
-            std::array<long, D> first{}, last;
-            for (int a = 0; a < D; ++a) last[a] = static_cast<long>(std::ceil((shape.hi[a] - shape.lo[a]) / dx - 0.5 - 1e-9));
-            const std::size_t firstFluid = b.fluidPos.size();
-            forEachLatticePoint<D>(shape.lo, first, last, dx, [&](const Vec<D>& x) {
-                if (!shape.inside(x)) return;
-                if (isFluid) b.fluidPos.push_back(x);
-                else b.wallPos.push_back(x), b.wallBody.push_back(body);
-            });
-            if (isFluid) {
-                Vec<D> u = Vec<D>::Zero();
-                if (r.has("velocity")) u = vec<D>(r.numbers("velocity", static_cast<std::size_t>(D)));
-                b.fluidVel.resize(b.fluidPos.size(), u);
-                b.fluidRho.resize(b.fluidPos.size(), physics.rho0);
-                if (r.has("initialFlow")) {
-                    const Dict flow = r.sub("initialFlow");
-                    flow.allowOnly({"type", "U", "L"});
-                    flow.choice("type", {"taylorGreen"});
-                    if constexpr (D != 2) flow.fail("type", "taylorGreen is a 2-D flow");
-                    const double U = flow.positive("U"), L = flow.positiveOr("L", 1.0), k = 2 * std::numbers::pi / L;
-                    for (std::size_t i = firstFluid; i < b.fluidPos.size(); ++i) {
-                        const double x = b.fluidPos[i][0], y = b.fluidPos[i][1];
-                        b.fluidVel[i][0] = -U * std::cos(k * x) * std::sin(k * y);
-                        b.fluidVel[i][1] = U * std::sin(k * x) * std::cos(k * y);
-                        const double p = -0.25 * physics.rho0 * U * U * (std::cos(2 * k * x) + std::cos(2 * k * y));
-                        b.fluidRho[i] = eos.density(eos.backgroundPressure() + p);
-                    }
-                }
-                if (r.getOr<bool>("hydrostatic", false)) {
-                    const double gn = g.norm();
-                    if (gn == 0) r.fail("hydrostatic", "needs a non-zero gravity in constant/physicalProperties");
-                    const Vec<D> up = -g / gn;
-                    double surface = -1e300;
-                    for (std::size_t i = firstFluid; i < b.fluidPos.size(); ++i) surface = std::max(surface, up.dot(b.fluidPos[i]));
-                    surface += 0.5 * dx;
-                    for (std::size_t i = firstFluid; i < b.fluidPos.size(); ++i)
-                        b.fluidRho[i] = eos.density(eos.backgroundPressure() + physics.rho0 * gn * (surface - up.dot(b.fluidPos[i])));
-                }
+
+            const Shape<D> shape = readShape<D>(r, type, caseDir);
+            const double thickness = layers * dx, band = clearance * dx;
+            const Vec<D> lo = shape.lo.array() - (outside ? thickness : 0.0);
+            const Vec<D> hi = shape.hi.array() + (outside ? thickness : 0.0);
+            checkCount<D>(r, lo, hi, dx);
+            const auto& d = shape.distance;
+            // Earlier fluid can only be claimed within the region's reach of its bounding box.
+            const double reach = thickness + band + 0.01 * dx;
+            auto near = [&](const Vec<D>& x) {
+                return ((x.array() >= shape.lo.array() - reach) && (x.array() <= shape.hi.array() + reach)).all();
+            };
+            if (isCut) {
+                if (removeFluid(seeds, [&](const Vec<D>& x) { return near(x) && d(x) <= 0; }) == 0)
+                    r.fail("cut", "this cut region removes no fluid particle");
+                continue;
+            }
+            const auto count = latticeCount<D>(lo, hi, dx);
+            if (outside) {
+                removeFluid(seeds, [&](const Vec<D>& x) {
+                    if (!near(x)) return false;
+                    const double s = d(x);
+                    return s > -band && s <= thickness + band;
+                });
+                points = shapePoints<D>(lo, count, dx, d, reach, [&](double s) { return s > 0 && s <= thickness; });
+            } else {
+                removeFluid(seeds, [&](const Vec<D>& x) { return near(x) && d(x) < band; });
+                points = shapePoints<D>(lo, count, dx, d, reach,
+                                        [&](double s) { return s <= 0 && (layers == 0 || s >= -thickness); });
             }
         }
-        if (b.fluidPos.size() + b.wallPos.size() == before)
-            r.fail("type", fmt::format("this {} region holds no lattice point at dx = {}", type, dx));
+        if (points.empty()) r.fail("type", fmt::format("this {} region holds no lattice point at dx = {}", type, dx));
+        const std::size_t first = seeds.size();
+        for (const auto& x : points) seeds.push_back({x, Vec<D>::Zero(), physics.rho0, body});
+        if (body < 0) setFluidState<D>(r, physics, g, dx, seeds, first);
     }
-    if (b.fluidPos.empty()) dict.fail("regions", "no region gives fluid particles");
+    // Fluid first, each part in region order.
+    std::stable_partition(seeds.begin(), seeds.end(), [](const Seed<D>& s) { return s.body < 0; });
+    const auto nFluid = static_cast<std::size_t>(
+        std::count_if(seeds.begin(), seeds.end(), [](const Seed<D>& s) { return s.body < 0; }));
+    if (nFluid == 0) dict.fail("regions", "no region gives fluid particles");
 
     GeneratedCase<D> out;
     out.dx = dx;
     auto& P = out.particles;
-    P.nFluid = b.fluidPos.size();
-    P.resize(b.fluidPos.size() + b.wallPos.size());
+    P.resize(seeds.size());
+    P.nFluid = nFluid;
     const double volume = std::pow(dx, D);
-    for (std::size_t i = 0; i < P.nFluid; ++i) {
-        P.pos[i] = b.fluidPos[i];
-        P.vel[i] = b.fluidVel[i];
-        P.rho[i] = b.fluidRho[i];
-        P.mass[i] = b.fluidRho[i] * volume;
-        P.p[i] = eos.pressure(P.rho[i]);
+    const EquationOfState eos = physics.equationOfState();
+    for (std::size_t i = 0; i < seeds.size(); ++i) {
+        P.pos[i] = seeds[i].pos;
+        P.vel[i] = seeds[i].vel;
+        P.rho[i] = seeds[i].rho;
+        P.mass[i] = seeds[i].rho * volume;
+        P.p[i] = eos.pressure(seeds[i].rho);
+        P.body[i] = seeds[i].body;
+        P.id[i] = static_cast<std::int64_t>(i);
     }
-    for (std::size_t w = 0; w < b.wallPos.size(); ++w) {
-        const std::size_t i = P.nFluid + w;
-        P.pos[i] = b.wallPos[w];
-        P.rho[i] = physics.rho0;
-        P.mass[i] = physics.rho0 * volume;
-        P.body[i] = b.wallBody[w];
-    }
-    for (std::size_t i = 0; i < P.size(); ++i) P.id[i] = static_cast<std::int64_t>(i);
+    seeds = {};
 
     // Particles closer than half a spacing (overlapping regions) would start with an enormous pressure, or at
     // one point, where the pair direction is undefined.
@@ -244,9 +329,11 @@ template <int D> GeneratedCase<D> generateParticles(const fs::path& caseDir) {
             for (std::size_t k = search.rowBegin(i); k < search.rowEnd(i); ++k)
                 if ((P.pos[i] - P.pos[search.neighbours()[k]]).norm() < 0.5 * dx)
                     dict.fail("regions", fmt::format("fluid particle at [{}] lies within dx/2 of a {} particle: "
-                                                     "{} regions overlap", fmt::join(P.pos[i], ", "),
+                                                     "{} regions overlap{}", fmt::join(P.pos[i], ", "),
                                                      k < search.wallBegin(i) ? "fluid" : "wall",
-                                                     k < search.wallBegin(i) ? "fluid" : "fluid and wall"));
+                                                     k < search.wallBegin(i) ? "fluid" : "fluid and wall",
+                                                     k < search.wallBegin(i) ? "" : " (a wall region listed after "
+                                                     "the fluid cuts the fluid out)"));
     }
     return out;
 }

@@ -1,7 +1,7 @@
 #pragma once
 // Builds the initial particles of a case from system/particleDict: fluid filled on a lattice of spacing dx,
-// and walls in layers. Regions are applied in order; each region's lattice starts at its own minimum corner
-// (min + dx/2), so that a box and a tank with the same inner corner share one lattice.
+// and walls, filled or in layers. Each region's lattice starts at its own minimum corner (min + dx/2), so that
+// a box and a tank with the same inner corner share one lattice.
 //
 //   dx: 0.01
 //   regions:
@@ -9,6 +9,14 @@
 //     - { type: box, fluid: water, min: [0, 0], max: [1.2, 0.6], hydrostatic: true }
 //     - { type: sphere, fluid: water, centre: [0.5, 0.5], radius: 0.1 }        # a circle in 2-D
 //     - { type: cylinder, wall: post, centre: [1, 0, 0], radius: 0.1, axis: z, length: 0.5 }
+//     - { type: stl, file: constant/geometry/obstacle.stl, wall: obstacle, layers: 3, side: inside }
+//     - { type: polygon, cut: true, points: [[0, 0], [1, 0], [0, 1]] }          # 2-D
+//
+// Regions apply in order, and a later region wins: a fluid region replaces the earlier fluid in its shape, a
+// wall region removes the earlier fluid within its walls (and within dx/2 of them), a `cut: true` region
+// removes the fluid inside it. So "tank, water column, obstacle" is a tank minus an obstacle with water inside.
+// Wall particles are never removed; fluid left within dx/2 of a wall (a wall listed before the fluid it
+// overlaps) is an error.
 #include "case/CaseFiles.hpp"
 #include "io/TimeDirectory.hpp"
 
