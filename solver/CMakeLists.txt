@@ -13,10 +13,19 @@ add_library(sluice SHARED
   effects/LaminarViscosity.cpp
   effects/Periodic.cpp
   effects/TransportVelocityCorrection.cpp
+  functions/CsvFile.cpp
+  functions/Energy.cpp
+  functions/Forces.cpp
+  functions/FunctionObject.cpp
   functions/Probes.cpp
+  functions/SampleGrid.cpp
+  functions/SurgeFront.cpp
+  functions/WaterHeight.cpp
   io/TimeDirectory.cpp
+  io/TimeSelection.cpp
   neighbours/NeighbourSearch.cpp
   time/RunTime.cpp
+  app/PostProcess.cpp
   app/RunCase.cpp
 )
 target_include_directories(sluice PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -11,6 +11,7 @@ add_executable(unitTests
   unit/testTimeDirectory.cpp
   unit/testParticleGenerator.cpp
   unit/testStlRegions.cpp
+  unit/testFunctions.cpp
 )
 target_link_libraries(unitTests PRIVATE sluice sluiceParticleGenerator GTest::gtest_main
                       VTK::FiltersSources VTK::IOGeometry)
@@ -22,6 +23,8 @@ add_executable(physicsTests
   physics/testTaylorGreen.cpp
   physics/testDamBreak.cpp
   physics/testRestart.cpp
+  physics/testPostProcess.cpp
+  physics/testStabilityMonitors.cpp
 )
 target_link_libraries(physicsTests PRIVATE sluice sluiceParticleGenerator GTest::gtest_main)
 target_compile_definitions(physicsTests PRIVATE SLUICE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -43,3 +46,9 @@ target_link_libraries(fuzzTests PRIVATE sluiceCaseFuzz sluice sluiceParticleGene
 gtest_discover_tests(fuzzTests PROPERTIES LABELS fuzz DISCOVERY_TIMEOUT 60)
 add_executable(caseFuzzer fuzz/caseFuzzer.cpp)
 target_link_libraries(caseFuzzer PRIVATE sluiceCaseFuzz)
+
+# Stability of hard cases (violent impact, long runs, high Reynolds number): tests/stability/runStability runs
+# them and prints the table. Not yet a CTest test: some rows fail their bounds (issue 4 tracks them).
+add_executable(stabilityCases stability/stabilityCases.cpp)
+target_link_libraries(stabilityCases PRIVATE sluice sluiceParticleGenerator GTest::gtest)
+target_compile_definitions(stabilityCases PRIVATE SLUICE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -1,2 +1,3 @@
 add_subdirectory(sluiceParticles)
 add_subdirectory(sluiceListTimes)
+add_subdirectory(sluicePostProcess)

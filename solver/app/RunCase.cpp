@@ -1,7 +1,7 @@
 #include "app/RunCase.hpp"
 
 #include "core/Simulation.hpp"
-#include "functions/Probes.hpp"
+#include "functions/FunctionObject.hpp"
 #include "io/TimeDirectory.hpp"
 #include "time/RunTime.hpp"
 
@@ -96,26 +96,21 @@ void checkParticles(const CaseSetup& setup, const Particles<D>& P, const std::st
                    physics.soundSpeed(), expected, expected / physics.soundSpeed());
 }
 
-template <int D> Box<D> defaultGrid(const PhysicalProperties& physics, const Particles<D>& P, double support) {
-    Box<D> box;
-    if (physics.domainMin) {
-        for (int k = 0; k < D; ++k) {
-            box.lo[k] = (*physics.domainMin)[k];
-            box.hi[k] = (*physics.domainMax)[k];
-            box.periodic[k] = physics.periodic[k];
-        }
-        return box;
-    }
-    box.lo = P.pos[0];
-    box.hi = P.pos[0];
-    for (const auto& x : P.pos) {
-        box.lo = box.lo.cwiseMin(x);
-        box.hi = box.hi.cwiseMax(x);
-    }
-    // Particles that leave the box are binned into its border cells: correct, only slower.
-    box.lo.array() -= support;
-    box.hi.array() += support;
-    return box;
+// The stability checks of the last step: which failed, and at which particles; empty when all pass.
+template <int D> std::string failedCheck(const Simulation<D>& sim, const ControlDict& control) {
+    const StepStatistics& s = sim.statistics();
+    const auto& P = sim.particles();
+    auto at = [&](std::size_t i) { return fmt::format("particle {} at [{:.6g}]", P.id[i], fmt::join(P.pos[i], ", ")); };
+    if (!s.finite)
+        return fmt::format("the solution became non-finite (NaN or Inf): {} has rho = {}, |v| = {}",
+                           at(s.firstNonFinite), P.rho[s.firstNonFinite], P.vel[s.firstNonFinite].norm());
+    if (s.escaped > 0)
+        return fmt::format("{} fluid particle(s) left the domain [{:.6g}] to [{:.6g}], the first {}", s.escaped,
+                           fmt::join(sim.grid().lo, ", "), fmt::join(sim.grid().hi, ", "), at(s.firstEscaped));
+    if (s.densityError > control.maxDensityError)
+        return fmt::format("the density error |rho/rho0 - 1| = {:.3g} at {} exceeds maxDensityError {} of "
+                           "system/controlDict", s.densityError, at(s.densityWorst), control.maxDensityError);
+    return "";
 }
 
 std::string schemeLine(const SphSchemes& s, double h) {
@@ -147,7 +142,7 @@ template <int D> int run(const fs::path& caseDir, const ControlDict& control, co
     const double support = setup.schemes.hOverDx * setup.dx * 2.0;
     // A domain in physicalProperties is the grid; otherwise the grid the run started with, kept in every time
     // directory, so that a restart bins the particles as the straight run did.
-    const Box<D> grid = setup.physics.domainMin || !start.grid ? defaultGrid(setup.physics, start.particles, support)
+    const Box<D> grid = setup.physics.domainMin || !start.grid ? caseGrid(setup.physics, start.particles, support)
                                                              : *start.grid;
     const std::size_t nFluid = start.particles.nFluid, nWall = start.particles.nWall();
     auto simulation = [&] {
@@ -163,8 +158,15 @@ template <int D> int run(const fs::path& caseDir, const ControlDict& control, co
                                     "|v|max)); use a smaller step or 'deltaT: auto'", controlKey(caseDir, "deltaT"),
                                     *control.deltaT, sim.acousticLimit()));
     RunTime runTime(caseDir, control, sim.time(), sim.step());
-    std::vector<Probes<D>> probes;
-    for (const auto& [name, entry] : control.functions) probes.emplace_back(entry, name, caseDir, startName);
+    std::vector<std::unique_ptr<FunctionObject<D>>> functions;
+    for (const auto& [name, entry] : control.functions)
+        functions.push_back(FunctionRegistry::make<D>(entry, {name, caseDir, startName, &setup}));
+    // Every function samples one snapshot of the solver's own state: the searches it needs are built once.
+    auto executeFunctions = [&] {
+        if (functions.empty()) return;
+        const Snapshot<D> snapshot(sim.time(), sim.particles(), sim.kernel(), sim.grid(), sim.setup());
+        for (auto& f : functions) f->execute(snapshot);
+    };
 
     fmt::print(log, "Case       : {}\nStart time : {} (directory {})\nThreads    : {}\n", fs::absolute(caseDir).string(),
                sim.time(), startName, threads);
@@ -175,23 +177,25 @@ template <int D> int run(const fs::path& caseDir, const ControlDict& control, co
                sim.effects().empty() ? " none" : "");
     for (const auto& e : sim.effects()) fmt::print(log, "  {:<28} {}\n", e->name(), e->parameters());
     for (const auto& [name, entry] : control.functions) fmt::print(log, "Function   : {} ({})\n", name, entry.template get<std::string>("type"));
-    for (auto& p : probes) p.execute(sim);
+    executeFunctions();
     fmt::print(log, "\nStarting time loop\n");
     log.flush();
 
     std::deque<std::string> written;   // the times this run wrote, oldest first: purgeWrite removes only these
-    auto write = [&] {
-        TimeState<D> out{{sim.time(), sim.step(), sim.lastAdvectionStep(), setup.dx}, sim.particles(), sim.grid()};
+    double writtenTime = sim.time();   // the latest time on disk
+    auto writeState = [&](const TimeState<D>& out) {
+        const double time = out.info.time;
         // Two times that round to one name would overwrite each other: add digits, as OpenFOAM does.
         int precision = runTime.control().writePrecision;
-        std::string name = timeName(sim.time(), precision);
+        std::string name = timeName(time, precision);
         while (precision < 17 && (name == startName || (!written.empty() && name == written.back())))
-            name = timeName(sim.time(), ++precision);
+            name = timeName(time, ++precision);
         if (precision != runTime.control().writePrecision)
             fmt::print(log, "warning: writePrecision {} cannot tell time {} from the previous one; wrote it as {}\n",
-                       runTime.control().writePrecision, sim.time(), name);
+                       runTime.control().writePrecision, time, name);
         writeTimeDirectory(caseDir, name, out);
         written.push_back(name);
+        writtenTime = time;
         const auto keep = static_cast<std::size_t>(runTime.control().purgeWrite);
         std::vector<std::string> purged;
         while (keep > 0 && written.size() > keep) {
@@ -199,8 +203,14 @@ template <int D> int run(const fs::path& caseDir, const ControlDict& control, co
             written.pop_front();
         }
         removeTimes(caseDir, purged);   // rewrites the series, then removes what purgeWrite lets go
-        fmt::print(log, "Writing time {} (step {})\n", name, sim.step());
+        fmt::print(log, "Writing time {} (step {})\n", name, out.info.step);
+        return name;
     };
+    auto write = [&] {
+        writeState({{sim.time(), sim.step(), sim.lastAdvectionStep(), setup.dx}, sim.particles(), sim.grid()});
+    };
+    // The state before each step: when a step goes bad, the run ends by writing it, the last good time.
+    TimeState<D> lastGood{{}, {}, sim.grid()};
 
     using clock = std::chrono::steady_clock;
     const auto wallStart = clock::now();
@@ -208,13 +218,19 @@ template <int D> int run(const fs::path& caseDir, const ControlDict& control, co
     const double t0 = sim.time();
     const long acoustic0 = sim.statistics().acousticSteps;
     while (!runTime.finished(sim.time())) {
+        lastGood.info = {sim.time(), sim.step(), sim.lastAdvectionStep(), setup.dx};
+        lastGood.particles = sim.particles();
         sim.advance(runTime.nextStop());
-        for (auto& p : probes) p.execute(sim);
-        if (!sim.statistics().finite) {
-            fmt::print(log, "error: the solution became non-finite (NaN or Inf) at time {} (step {}); the last "
-                            "written time directory is intact\n", sim.time(), sim.step());
+        if (const std::string failure = failedCheck(sim, runTime.control()); !failure.empty()) {
+            fmt::print(log, "error: at time {} (step {}) {}\n", sim.time(), sim.step(), failure);
+            if (lastGood.info.time > writtenTime)
+                fmt::print(log, "error: wrote the last good time {} (step {}); restart from it with other settings\n",
+                           writeState(lastGood), lastGood.info.step);
+            else
+                fmt::print(log, "error: the last written time, {:.6g}, is the last good one\n", writtenTime);
             return 1;
         }
+        executeFunctions();
         const bool stopNow = stopSignal.load() != 0;
         if (const auto message = runTime.reread(sim.time()); !message.empty()) fmt::print(log, "{}\n", message);
         const StopAt stopAt = runTime.control().stopAt;

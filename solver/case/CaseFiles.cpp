@@ -1,6 +1,7 @@
 #include "case/CaseFiles.hpp"
 
 #include "effects/Effect.hpp"
+#include "functions/FunctionObject.hpp"
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
@@ -152,7 +153,7 @@ ControlDict ControlDict::read(const fs::path& caseDir) {
 ControlDict ControlDict::parse(const Dict& d) {
     d.allowOnly({"application", "startFrom", "startTime", "stopAt", "endTime", "deltaT", "writeControl",
                  "writeInterval", "purgeWrite", "writeFormat", "writePrecision", "runTimeModifiable", "logInterval",
-                 "functions"});
+                 "maxDensityError", "functions"});
     ControlDict c;
     c.startFrom = d.choiceOr("startFrom", {"startTime", "latestTime"}, "latestTime") == "startTime"
                       ? StartFrom::startTime : StartFrom::latestTime;
@@ -183,10 +184,14 @@ ControlDict ControlDict::parse(const Dict& d) {
         d.fail("writePrecision", fmt::format("must be between 1 and 17, got {}", c.writePrecision));
     c.runTimeModifiable = d.getOr<bool>("runTimeModifiable", true);
     c.logInterval = d.positiveOr("logInterval", 5.0);
+    c.maxDensityError = d.positiveOr("maxDensityError", 0.1);
     const Dict functions = d.subOrEmpty("functions");
     for (const auto& name : functions.keys()) {
         const Dict entry = functions.sub(name);
-        entry.choice("type", {"probes"});
+        const auto type = entry.get<std::string>("type");
+        if (!FunctionRegistry::find(type))
+            entry.fail("type", fmt::format("unknown type '{}'; valid types: {}", type,
+                                           fmt::join(FunctionRegistry::names(), ", ")));
         c.functions.emplace_back(name, entry);
     }
     return c;

@@ -82,6 +82,7 @@ struct ControlDict {
     int writePrecision = 6;
     bool runTimeModifiable = true;
     double logInterval = 5.0;           // wall-clock seconds between progress lines
+    double maxDensityError = 0.1;       // the run stops when max |rho/rho0 - 1| exceeds this (weakly compressible: ~0.01)
     std::vector<std::pair<std::string, Dict>> functions;   // function objects run during the solve, by name
 
     static ControlDict read(const std::filesystem::path& caseDir);

@@ -34,6 +34,23 @@ template <class F> std::pair<double, bool> maxOf(std::size_t n, F&& f) {
         [](auto a, auto b) { return std::pair<double, bool>{std::max(a.first, b.first), a.second && b.second}; });
 }
 
+// The statistics of one pass over the fluid.
+struct Watch {
+    double maxSpeed = 0, densityError = 0;
+    std::size_t densityWorst = StepStatistics::none, firstNonFinite = StepStatistics::none;
+    std::size_t escaped = 0, firstEscaped = StepStatistics::none;
+
+    static Watch join(const Watch& a, const Watch& b) {
+        Watch w = a;
+        w.maxSpeed = std::max(a.maxSpeed, b.maxSpeed);
+        if (b.densityError > a.densityError) w.densityError = b.densityError, w.densityWorst = b.densityWorst;
+        w.firstNonFinite = std::min(a.firstNonFinite, b.firstNonFinite);
+        w.escaped = a.escaped + b.escaped;
+        w.firstEscaped = std::min(a.firstEscaped, b.firstEscaped);
+        return w;
+    }
+};
+
 } // namespace
 
 Kernel caseKernel(const CaseSetup& setup, int dimension) {
@@ -41,6 +58,31 @@ Kernel caseKernel(const CaseSetup& setup, int dimension) {
     if (setup.schemes.latticeCorrection) kernel.correctGradientOnLattice(dimension, setup.dx);
     return kernel;
 }
+
+template <int D> Box<D> caseGrid(const PhysicalProperties& physics, const Particles<D>& P, double support) {
+    Box<D> box;
+    if (physics.domainMin) {
+        for (int k = 0; k < D; ++k) {
+            box.lo[k] = (*physics.domainMin)[k];
+            box.hi[k] = (*physics.domainMax)[k];
+            box.periodic[k] = physics.periodic[k];
+        }
+        return box;
+    }
+    box.lo = P.pos[0];
+    box.hi = P.pos[0];
+    for (const auto& x : P.pos) {
+        box.lo = box.lo.cwiseMin(x);
+        box.hi = box.hi.cwiseMax(x);
+    }
+    // Particles that leave the box are binned into its border cells: correct, only slower.
+    box.lo.array() -= support;
+    box.hi.array() += support;
+    return box;
+}
+
+template Box<2> caseGrid<2>(const PhysicalProperties&, const Particles<2>&, double);
+template Box<3> caseGrid<3>(const PhysicalProperties&, const Particles<3>&, double);
 
 template <int D>
 Simulation<D>::Simulation(const CaseSetup& setup, Particles<D> particles, const Box<D>& grid, double time, long step) :
@@ -54,9 +96,39 @@ Simulation<D>::Simulation(const CaseSetup& setup, Particles<D> particles, const 
     skin_ = neighbours_.cutoff() - kernel_.support();
     accPrior_.assign(particles_.nFluid, Vec<D>::Zero());
     updateFromDensity();
-    const auto [vmax, finite] = maxOf(particles_.nFluid, [&](std::size_t i) { return particles_.vel[i].norm(); });
-    stats_.maxSpeed = vmax;
-    stats_.finite = finite;
+    watch([](std::size_t) {});
+}
+
+template <int D> template <class Update> void Simulation<D>::watch(const Update& update) {
+    const auto& P = particles_;
+    const double rho0 = setup_.physics.rho0;
+    const Watch w = tbb::parallel_reduce(
+        tbb::blocked_range<std::size_t>(0, P.nFluid), Watch{},
+        [&](const auto& r, Watch acc) {
+            for (std::size_t i = r.begin(); i != r.end(); ++i) {
+                update(i);
+                const double speed = P.vel[i].norm(), error = std::abs(P.rho[i] / rho0 - 1.0);
+                if (!std::isfinite(speed) || !std::isfinite(error)) {   // NaN compares false below: caught here
+                    acc.firstNonFinite = std::min(acc.firstNonFinite, i);
+                    continue;
+                }
+                acc.maxSpeed = std::max(acc.maxSpeed, speed);
+                if (error > acc.densityError) acc.densityError = error, acc.densityWorst = i;
+                bool inside = true;
+                for (int k = 0; k < D; ++k)
+                    inside = inside && (grid_.periodic[k] || (P.pos[i][k] >= grid_.lo[k] && P.pos[i][k] <= grid_.hi[k]));
+                if (!inside) acc.firstEscaped = std::min(acc.firstEscaped, i), ++acc.escaped;
+            }
+            return acc;
+        },
+        Watch::join);
+    stats_.maxSpeed = w.maxSpeed;
+    stats_.finite = w.firstNonFinite == StepStatistics::none;
+    stats_.firstNonFinite = w.firstNonFinite;
+    stats_.densityError = w.densityError;
+    stats_.densityWorst = w.densityWorst;
+    stats_.escaped = w.escaped;
+    stats_.firstEscaped = w.firstEscaped;
 }
 
 template <int D> void Simulation<D>::updateFromDensity() {
@@ -191,14 +263,11 @@ template <int D> template <class Geometry> void Simulation<D>::acousticStep(doub
     else
         passes(WeightedScheme{setup_.schemes.alpha, kernel_.h()});
 
-    const auto [vmax, finite] = maxOf(n, [&](std::size_t i) {
+    watch([&](std::size_t i) {
         P.rho[i] += 0.5 * dt * P.drho[i];
         P.p[i] = eos_.pressure(P.rho[i]);     // written and probed with the density it belongs to
         volume_[i] = P.mass[i] / P.rho[i];
-        return std::isfinite(P.rho[i]) ? P.vel[i].norm() : P.rho[i];
     });
-    stats_.maxSpeed = vmax;
-    stats_.finite = finite;
     ++stats_.acousticSteps;
 
     if (setup_.schemes.geometry == GeometryMode::updated) {

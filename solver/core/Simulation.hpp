@@ -15,14 +15,26 @@
 
 namespace sluice {
 
+// What the run watches after every acoustic step, from one reduction over the fluid folded into the last loop of
+// the step. Particles are named by index into the current order; `none` when there is none.
 struct StepStatistics {
+    static constexpr std::size_t none = static_cast<std::size_t>(-1);
     long acousticSteps = 0;    // since construction
     double maxSpeed = 0;
     bool finite = true;
+    std::size_t firstNonFinite = none;     // a particle with a NaN or Inf density or velocity
+    double densityError = 0;               // max |rho/rho0 - 1|
+    std::size_t densityWorst = none;
+    std::size_t escaped = 0;               // fluid particles outside the grid box (on its non-periodic axes)
+    std::size_t firstEscaped = none;
 };
 
 // The kernel of a case: its type and h = hOverDx dx, with the lattice gradient correction when enabled.
 Kernel caseKernel(const CaseSetup& setup, int dimension);
+
+// The neighbour grid of a case: the domain of physicalProperties where it gives one, else the particles' bounding
+// box grown by the kernel support (for a case started from 0/, which keeps no grid).
+template <int D> Box<D> caseGrid(const PhysicalProperties& physics, const Particles<D>& particles, double support);
 
 template <int D> class Simulation {
 public:
@@ -60,6 +72,8 @@ private:
     double advectionStepSize() const;
     double acousticStepSize() const;
     void acousticStep(double dt);
+    // Applies `update(i)` to every fluid particle and gathers the step statistics in the same pass.
+    template <class Update> void watch(const Update& update);
     template <class Geometry> void acousticStep(double dt, const Geometry& geometry);
     void cachePairGeometry();
     void computeDivergenceCorrection();

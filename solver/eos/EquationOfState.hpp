@@ -23,6 +23,17 @@ public:
         if (type_ == EosType::linear) return rho0_ + gauge / (c0_ * c0_);
         return rho0_ * std::pow(1.0 + gamma * gauge / (rho0_ * c0_ * c0_), 1.0 / gamma);
     }
+    // The internal energy per unit mass that compression stores, e(rho) = int_{rho0}^{rho} p(r) / r^2 dr (the work
+    // p dV per unit mass from rho0 to rho; e(rho0) = 0), in closed form, written in terms of x = rho/rho0 - 1 with
+    // log1p/expm1 so that the small values of weak compressibility keep their digits:
+    //   linear: pb (1/rho0 - 1/rho) + c0^2 (ln(rho/rho0) + rho0/rho - 1)
+    //   Tait:   pb (1/rho0 - 1/rho) + B/rho0 (((rho/rho0)^6 - 1)/6 + rho0/rho - 1),   B = rho0 c0^2 / gamma
+    double internalEnergy(double rho) const {
+        const double x = rho / rho0_ - 1.0;
+        const double background = background_ * x / rho;          // pb (1/rho0 - 1/rho)
+        if (type_ == EosType::linear) return background + c0_ * c0_ * (std::log1p(x) - x / (1.0 + x));
+        return background + c0_ * c0_ / gamma * (std::expm1(6.0 * std::log1p(x)) / 6.0 - x / (1.0 + x));
+    }
     double soundSpeed(double rho) const {
         if (type_ == EosType::linear) return c0_;
         return c0_ * std::sqrt(pow6(rho / rho0_));   // c^2 = dp/drho = c0^2 (rho/rho0)^(gamma-1)

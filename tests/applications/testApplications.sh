@@ -163,4 +163,47 @@ check "the error says why" grep -qx "error: $work/full/1.tmp/particles.vtp: cann
 previousReadable() { "$bin/sluiceListTimes" -case "$work/full" -check >/dev/null && [ ! -e "$work/full/1.tmp" ]; }
 check "the previous times stay readable and no partial directory is left" previousReadable
 
+# sluicePostProcess: function objects run by the solver during a short run, then -func on the written times writes
+# the same files; one-line errors for an unknown function, a bad or empty -time, an unreadable time directory.
+cp -r "$src/tutorials/hydrostaticTank2D" "$work/post"
+post=$work/post
+sed -i 's/^endTime:.*/endTime: 1/; s/^writeInterval:.*/writeInterval: 0.5/' "$post/system/controlDict"
+printf '%s\n' "functions:" "  probe: { type: probes, points: [[1.0, 0.18]], interval: 0.5 }" \
+    "  tank: { type: forces, body: tank, interval: 0.5 }" >>"$post/system/controlDict"
+"$bin/sluiceParticles" -case "$post" >/dev/null
+"$bin/sluice" -case "$post" >"$post/log" 2>&1
+check "the solver logs its function objects" grep -qx "Function   : tank (forces)" "$post/log"
+check "the solver writes probes.csv and forces.csv during the run" \
+    test -s "$post/postProcessing/probe/0/probes.csv" -a -s "$post/postProcessing/tank/0/forces.csv"
+sameAsSolver() {   # sameAsSolver NAME FILE START TIME: the solver's column line, and its row at TIME
+    local during=$post/postProcessing/$1/0/$2 after=$post/postProcessing/$1/$3/$2
+    [ -s "$after" ] && [ "$(grep -v '^#' "$after" | head -1)" = "$(grep -v '^#' "$during" | head -1)" ] &&
+        [ -n "$(grep "^$4," "$after")" ] && [ "$(grep "^$4," "$after")" = "$(grep "^$4," "$during")" ]
+}
+"$bin/sluicePostProcess" -case "$post" -func tank -latestTime >/dev/null 2>&1; rc=$?
+check "sluicePostProcess -func tank -latestTime succeeds" test $rc -eq 0
+check "it writes postProcessing/tank/1/forces.csv with the solver's columns and row" sameAsSolver tank forces.csv 1 1
+"$bin/sluicePostProcess" -case "$post" -func probe -time 0.5,1 >/dev/null 2>&1
+check "-time 0.5,1 writes the solver's probe rows" sameAsSolver probe probes.csv 0.5 0.5
+"$bin/sluicePostProcess" -case "$post" -func energy -time 0:0.5 >/dev/null 2>&1; rc=$?
+check "-func energy without an entry runs with its defaults over -time 0:0.5" \
+    test $rc -eq 0 -a "$(grep -vc '^#' "$post/postProcessing/energy/0/energy.csv")" -eq 3
+"$bin/sluicePostProcess" -listFunctions >"$work/functions"
+for f in probes surgeFront waterHeight forces sampleGrid energy; do
+    check "-listFunctions lists $f" grep -q "^$f " "$work/functions"
+done
+"$bin/sluicePostProcess" -case "$post" -func bogus >/dev/null 2>"$work/err"; rc=$?
+check "an unknown function is one line listing the valid names" test $rc -ne 0 -a "$(cat "$work/err")" = \
+    "error: -func bogus: no function 'bogus' in system/controlDict functions; valid names: probe (probes), tank (forces), energy, surgeFront"
+"$bin/sluicePostProcess" -case "$post" -func tank -time 0.1:x >/dev/null 2>"$work/err"; rc=$?
+check "a malformed -time is one line" test $rc -ne 0 -a "$(cat "$work/err")" = \
+    "error: option '-time' expects times and ranges, as 0.5, 0.1:0.5 or 0,1:2; got '0.1:x'"
+"$bin/sluicePostProcess" -case "$post" -func tank -time 0.7 >/dev/null 2>"$work/err"; rc=$?
+check "a -time that selects no time directory is one line" test $rc -ne 0 -a "$(cat "$work/err")" = \
+    "error: $post: no time directory selected by -time '0.7' (times present: 0 .. 1)"
+: >"$post/1/particles.vtp"
+"$bin/sluicePostProcess" -case "$post" -func tank -latestTime >/dev/null 2>"$work/err"; rc=$?
+check "an unreadable time directory is one line naming the file" test $rc -ne 0 -a "$(cat "$work/err")" = \
+    "error: $post/1/particles.vtp: empty file"
+
 [ $fails -eq 0 ] || { echo "$fails check(s) failed"; exit 1; }

@@ -1,6 +1,7 @@
 #include "CaseFuzz.hpp"
 
 #include "case/CaseFiles.hpp"
+#include "functions/FunctionObject.hpp"
 
 #include <fmt/format.h>
 
@@ -64,13 +65,21 @@ Outcome runOne(const std::string& text, int target, std::string* message) {
         switch (target) {
         case controlDict: {
             const ControlDict c = ControlDict::parse(d);
-            // What the probes function object reads of its entry (solver/functions/Probes.cpp), without the files
-            // it opens.
-            for (const auto& function : c.functions) {
-                const Dict& entry = function.second;
-                entry.allowOnly({"type", "points", "interval"});
-                entry.positive("interval");
-                entry.pointList("points", 2);
+            // What the function objects read of their entries: their own constructors, which open no file. The
+            // dimension is the case's, which this file does not say: an entry either dimension accepts is accepted.
+            for (const auto& [name, entry] : c.functions) {
+                const auto check = [&, &name = name, &entry = entry](auto dimension) {
+                    constexpr int D = decltype(dimension)::value;
+                    CaseSetup setup;
+                    setup.physics.dimension = D;
+                    setup.physics.gravity[D - 1] = -9.81;
+                    (void)FunctionRegistry::make<D>(entry, {name, "fuzz", "0", &setup});
+                };
+                try {
+                    check(std::integral_constant<int, 2>());
+                } catch (const CaseError&) {
+                    check(std::integral_constant<int, 3>());
+                }
             }
             break;
         }

@@ -39,6 +39,10 @@ public:
         std::ofstream(dir_ / file) << std::regex_replace(text.str(), line, "$1" + key + ": " + value);
     }
 
+    // Replaces a case file, or adds lines at its end.
+    void write(const std::string& file, const std::string& text) { std::ofstream(dir_ / file) << text; }
+    void append(const std::string& file, const std::string& text) { std::ofstream(dir_ / file, std::ios::app) << text; }
+
     // Takes over another case's directory as it is now (dictionaries and written times).
     void copyFrom(const TestCase& other) {
         std::filesystem::remove_all(dir_);

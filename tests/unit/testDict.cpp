@@ -280,9 +280,10 @@ TEST_F(CaseDirectory, ControlDictErrors) {
     EXPECT_EQ(controlError("endTime: 1\nwriteInterval: 0.1\nendtime: 3\n"),
               "system/controlDict:3: key 'endtime': unknown key; valid keys: application, startFrom, startTime, "
               "stopAt, endTime, deltaT, writeControl, writeInterval, purgeWrite, writeFormat, writePrecision, "
-              "runTimeModifiable, logInterval, functions");
+              "runTimeModifiable, logInterval, maxDensityError, functions");
     EXPECT_EQ(controlError("endTime: 1\nwriteInterval: 0.1\nfunctions:\n  P1: { type: probe }\n"),
-              "system/controlDict:4: key 'functions.P1.type': unknown type 'probe'; valid types: probes");
+              "system/controlDict:4: key 'functions.P1.type': unknown type 'probe'; valid types: energy, forces, probes, "
+              "sampleGrid, surgeFront, waterHeight");
 }
 
 TEST_F(CaseDirectory, PhysicalPropertiesErrors) {

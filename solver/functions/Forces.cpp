@@ -1,0 +1,114 @@
+// forces: the force and moment that the fluid exerts on one wall body (physicalProperties `walls`), as
+// OpenFOAM's forces. The force is the reaction to the pressure term of the momentum equation between the fluid
+// and that body's wall particles, exactly as the solver applies it:
+//   F = - sum_{i fluid} m_i sum_{w in body} (V_w / rho_i) P_iw W'(r_iw) e_iw,     M = sum (x_w - CofR) x f_iw,
+// with P_iw the pair pressure of the case's scheme (Riemann: 2 p* of the one-sided problem; weighted: p_i + p_w
+// and artificial viscosity), the wall state mirrored from i with the hydrostatic extrapolation along e_iw
+// (detail::wallState), e_iw from i to w and W' < 0, so that a positive pressure pushes the body away from the
+// fluid. Fluid-fluid pairs cancel in pairs, so the sum over all bodies balances the fluid's weight and
+// inertia: for water at rest, sum over bodies of F = -M g. The extrapolation takes gravity as the fluid's
+// acceleration without pressure (the solver adds the viscous acceleration, zero at rest); viscous wall shear is
+// not included (Sluice's walls have no viscous force term in the momentum equation).
+//   tank: { type: forces, body: tank, CofR: [0, 0], interval: 0.01 }
+#include "functions/FunctionObject.hpp"
+#include "interaction/PairPasses.hpp"
+
+#include <Eigen/Geometry>
+
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_reduce.h>
+
+namespace sluice {
+
+template <int D> class Forces : public FunctionObject<D> {
+    static constexpr int nMoment = D == 2 ? 1 : 3;
+    using Sums = Eigen::Matrix<double, D + nMoment, 1>;
+
+public:
+    Forces(const Dict& entry, const FunctionContext& context) : FunctionObject<D>(entry, context) {
+        entry.allowOnly({"type", "body", "CofR", "interval"});
+        body_ = entry.get<std::string>("body");
+        const auto& walls = context.setup->physics.walls;
+        index_ = context.setup->physics.wallIndex(body_);
+        if (index_ < 0) {
+            std::vector<std::string> names;
+            for (const auto& w : walls) names.push_back(w.name);
+            entry.fail("body", fmt::format("no wall '{}' in constant/physicalProperties; valid walls: {}", body_,
+                                           names.empty() ? "none" : fmt::format("{}", fmt::join(names, ", "))));
+        }
+        CofR_.setZero();
+        if (entry.has("CofR")) {
+            const auto c = entry.numbers("CofR", D);
+            for (int k = 0; k < D; ++k) CofR_[k] = c[static_cast<std::size_t>(k)];
+        }
+    }
+
+private:
+    void sample(const Snapshot<D>& s) override {
+        auto& out = this->csv(
+            "forces.csv",
+            fmt::format("# forces '{}': force (N{}) and moment about CofR = {} (N m{}) that the fluid exerts on wall "
+                        "'{}': F = -sum_i m_i sum_w (V_w / rho_i) P_iw W'(r_iw) e_iw over fluid i and the body's wall "
+                        "particles w within 2h, P_iw the scheme's pair pressure with the solver's mirrored wall state "
+                        "(hydrostatic extrapolation with gravity), moment arm x_w - CofR; pressure only, no viscous "
+                        "shear; {}\n",
+                        this->name(), D == 2 ? " per m of depth" : "", pointText<D>(CofR_), D == 2 ? " per m" : "",
+                        body_, this->sampling()),
+            D == 2 ? "time,Fx,Fy,Mz" : "time,Fx,Fy,Fz,Mx,My,Mz");
+        const Sums F = s.setup().schemes.scheme == SchemeType::riemann
+                           ? total(s, RiemannScheme{{s.setup().schemes.eta, s.setup().schemes.limiter}})
+                           : total(s, WeightedScheme{s.setup().schemes.alpha, s.kernel().h()});
+        std::string row = fmt::format("{:.9g}", s.time());
+        for (int k = 0; k < D + nMoment; ++k) row += fmt::format(",{:.9g}", F[k]);
+        out.row(row);
+    }
+
+    template <class Scheme> Sums total(const Snapshot<D>& s, const Scheme& scheme) const {
+        const auto& P = s.particles();
+        const auto& ns = s.neighbours();
+        std::vector<double> volume(P.size());
+        for (std::size_t j = 0; j < P.size(); ++j) volume[j] = P.mass[j] / P.rho[j];
+        const std::vector<Vec<D>> accPrior(P.nFluid, s.gravity());
+        const PairInputs<D> in{P, volume.data(), accPrior, ns, s.eos(), nullptr};
+        // Deterministic: the same sums, to the last digit, whatever the number of threads.
+        return tbb::parallel_deterministic_reduce(
+            tbb::blocked_range<std::size_t>(0, P.nFluid), Sums(Sums::Zero()),
+            [&](const auto& r, Sums acc) {
+                for (std::size_t i = r.begin(); i != r.end(); ++i) {
+                    const PairState L{P.rho[i], P.p[i], s.eos().soundSpeed(P.rho[i])};
+                    for (std::size_t k = ns.wallBegin(i); k < ns.rowEnd(i); ++k) {
+                        const std::uint32_t w = ns.neighbours()[k];
+                        if (P.body[w] != index_) continue;
+                        const Vec<D> separation = s.grid().separation(P.pos[i], P.pos[w]);
+                        if (separation.squaredNorm() == 0) continue;
+                        const auto g = pairGeometry(separation, s.kernel());
+                        const double UL = P.vel[i].dot(g.e), UR = -UL + 2.0 * P.vel[w].dot(g.e);
+                        const PairState R = detail::wallState(in, i, w, L, g.e, g.r);
+                        const Vec<D> f = (-P.mass[i] * volume[w] / L.rho * scheme.P(L, R, UL, UR, g.r) * g.dW) * g.e;
+                        const Vec<D> arm = P.pos[w] - CofR_;
+                        acc.template head<D>() += f;
+                        if constexpr (D == 2) {
+                            acc[2] += arm.x() * f.y() - arm.y() * f.x();
+                        } else {
+                            acc.template tail<3>() += arm.cross(f);
+                        }
+                    }
+                }
+                return acc;
+            },
+            [](const Sums& a, const Sums& b) { return Sums(a + b); });
+    }
+
+    std::string body_;
+    int index_ = -1;
+    Vec<D> CofR_;
+};
+
+namespace {
+const RegisterFunction<Forces> registered{
+    "forces", "force and moment of the fluid on a wall body: the pressure term between fluid and its walls", true};
+}
+
+} // namespace sluice

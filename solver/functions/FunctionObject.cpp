@@ -1,0 +1,148 @@
+#include "functions/FunctionObject.hpp"
+
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace sluice {
+
+template <int D>
+Snapshot<D>::Snapshot(double time, const Particles<D>& particles, const Kernel& kernel, const Box<D>& grid,
+                      const CaseSetup& setup) :
+    time_(time), particles_(particles), kernel_(kernel), grid_(grid), setup_(setup),
+    eos_(setup.physics.equationOfState()) {
+    for (int k = 0; k < D; ++k) gravity_[k] = setup.physics.gravity[k];
+}
+
+template <int D> const NeighbourSearch<D>& Snapshot<D>::neighbours() const {
+    std::call_once(neighboursBuilt_, [&] {
+        neighbours_ = std::make_unique<NeighbourSearch<D>>(grid_, kernel_.support());
+        neighbours_->build(particles_.pos, particles_.nFluid);
+    });
+    return *neighbours_;
+}
+
+template <int D> const PointSearch<D>& Snapshot<D>::fluid() const {
+    std::call_once(fluidBuilt_, [&] {
+        fluid_ = std::make_unique<PointSearch<D>>(grid_, kernel_.support(), particles_.pos, particles_.nFluid);
+    });
+    return *fluid_;
+}
+
+template <int D>
+FunctionObject<D>::FunctionObject(const Dict& entry, const FunctionContext& context) : context_(context) {
+    if (!context.setup) throw std::invalid_argument("a function object needs the case (FunctionContext::setup)");
+    if (!context.everyTime || entry.has("interval")) interval_ = entry.positive("interval");
+}
+
+template <int D> void FunctionObject<D>::execute(const Snapshot<D>& snapshot) {
+    const double t = snapshot.time();
+    if (!context_.everyTime) {
+        if (!started_) nextTime_ = t;
+        if (t < nextTime_ - 1e-12 * std::max(1.0, std::abs(t))) return;
+        // The next instant on the grid start + k interval after t: a long step skips instants, never piles them up.
+        nextTime_ += interval_ * std::max(1.0, std::floor((t - nextTime_) / interval_) + 1.0);
+    }
+    started_ = true;
+    sample(snapshot);
+}
+
+template <int D> std::filesystem::path FunctionObject<D>::outputDirectory() const {
+    const auto dir = context_.caseDir / "postProcessing" / context_.name / context_.startName;
+    std::error_code ec;
+    std::filesystem::create_directories(dir, ec);
+    if (ec) throw std::runtime_error(fmt::format("{}: cannot create the directory: {}", dir.string(), ec.message()));
+    return dir;
+}
+
+template <int D> std::string FunctionObject<D>::sampling() const {
+    return context_.everyTime ? "sampled at each time directory given to sluicePostProcess"
+                              : fmt::format("sampled every {} s", interval_);
+}
+
+template <int D>
+CsvFile& FunctionObject<D>::csv(const std::string& file, const std::string& header, const std::string& columns) {
+    if (!csv_.isOpen()) csv_.open(outputDirectory() / file, header, columns);
+    return csv_;
+}
+
+std::vector<FunctionType>& FunctionRegistry::types() {
+    static std::vector<FunctionType> all;
+    return all;
+}
+
+const FunctionType* FunctionRegistry::find(const std::string& type) {
+    for (const auto& t : types())
+        if (t.name == type) return &t;
+    return nullptr;
+}
+
+std::vector<std::string> FunctionRegistry::names() {
+    std::vector<std::string> out;
+    for (const auto& t : types()) out.push_back(t.name);
+    std::sort(out.begin(), out.end());
+    return out;
+}
+
+template <int D>
+std::unique_ptr<FunctionObject<D>> FunctionRegistry::make(const Dict& entry, const FunctionContext& context) {
+    const auto type = entry.get<std::string>("type");
+    const FunctionType* t = find(type);
+    if (!t) entry.fail("type", fmt::format("unknown type '{}'; valid types: {}", type, fmt::join(names(), ", ")));
+    if constexpr (D == 2) return t->make2(entry, context);
+    else return t->make3(entry, context);
+}
+
+template <int D> std::string pointText(const Vec<D>& x) { return fmt::format("[{}]", fmt::join(x, ", ")); }
+
+template <int D> std::vector<Vec<D>> readPoints(const Dict& entry, const std::string& key) {
+    std::vector<Vec<D>> out;
+    for (const auto& p : entry.pointList(key, D)) {
+        Vec<D> x;
+        for (int k = 0; k < D; ++k) x[k] = p[static_cast<std::size_t>(k)];
+        out.push_back(x);
+    }
+    return out;
+}
+
+template <int D> KernelSums<D> kernelSums(const Snapshot<D>& s, const Vec<D>& x) {
+    const auto& P = s.particles();
+    const auto& W = s.kernel();
+    KernelSums<D> sums;
+    s.fluid().forEach(x, [&](std::uint32_t j, const Vec<D>& d) {
+        const double w = P.mass[j] / P.rho[j] * W.W(d.norm());
+        sums.w += w;
+        sums.p += w * P.p[j];
+        sums.rho += w * P.rho[j];
+        sums.U += w * P.vel[j];
+    });
+    return sums;
+}
+
+template <int D> double kernelVolume(const Snapshot<D>& s, const Vec<D>& x) {
+    const auto& P = s.particles();
+    const auto& W = s.kernel();
+    double sum = 0;
+    s.fluid().forEach(x, [&](std::uint32_t j, const Vec<D>& d) { sum += P.mass[j] / P.rho[j] * W.W(d.norm()); });
+    return sum;
+}
+
+template class Snapshot<2>;
+template class Snapshot<3>;
+template class FunctionObject<2>;
+template class FunctionObject<3>;
+template std::unique_ptr<FunctionObject<2>> FunctionRegistry::make<2>(const Dict&, const FunctionContext&);
+template std::unique_ptr<FunctionObject<3>> FunctionRegistry::make<3>(const Dict&, const FunctionContext&);
+template std::string pointText<2>(const Vec<2>&);
+template std::string pointText<3>(const Vec<3>&);
+template std::vector<Vec<2>> readPoints<2>(const Dict&, const std::string&);
+template std::vector<Vec<3>> readPoints<3>(const Dict&, const std::string&);
+template KernelSums<2> kernelSums<2>(const Snapshot<2>&, const Vec<2>&);
+template KernelSums<3> kernelSums<3>(const Snapshot<3>&, const Vec<3>&);
+template double kernelVolume<2>(const Snapshot<2>&, const Vec<2>&);
+template double kernelVolume<3>(const Snapshot<3>&, const Vec<3>&);
+
+} // namespace sluice

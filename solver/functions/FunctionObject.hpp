@@ -1,0 +1,142 @@
+#pragma once
+// Function objects, as OpenFOAM's: named entries of system/controlDict `functions`, { type: T, interval: dt, ... },
+// that sample the fluid during the solve (sluice) and afterwards from the written times (sluicePostProcess
+// -func NAME). Each reads one read-only Snapshot of the state and appends to
+// postProcessing/<name>/<startTime>/, so the run and the post-processing write the same files. A type registers
+// itself by name in its own source file (RegisterFunction), as effects do.
+#include "case/Dict.hpp"
+#include "effects/Effect.hpp"
+#include "functions/CsvFile.hpp"
+#include "kernels/Kernel.hpp"
+#include "neighbours/NeighbourSearch.hpp"
+#include "neighbours/PointSearch.hpp"
+
+#include <filesystem>
+#include <functional>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <vector>
+
+namespace sluice {
+
+// The state a function samples: the solver's own arrays during the run, a time directory read back afterwards.
+// The searches are built on first use and shared by every function sampling this snapshot.
+template <int D> class Snapshot {
+public:
+    Snapshot(double time, const Particles<D>& particles, const Kernel& kernel, const Box<D>& grid,
+             const CaseSetup& setup);
+
+    double time() const { return time_; }
+    const Particles<D>& particles() const { return particles_; }
+    const Kernel& kernel() const { return kernel_; }
+    const Box<D>& grid() const { return grid_; }              // for the minimum image on periodic axes
+    const CaseSetup& setup() const { return setup_; }          // physics (gravity, rho0, EOS, walls), schemes, dx
+    const EquationOfState& eos() const { return eos_; }
+    const Vec<D>& gravity() const { return gravity_; }
+    // Fluid rows with their fluid and wall neighbours within the kernel support.
+    const NeighbourSearch<D>& neighbours() const;
+    // The fluid particles, for sums at arbitrary points within the kernel support.
+    const PointSearch<D>& fluid() const;
+
+private:
+    double time_;
+    const Particles<D>& particles_;
+    const Kernel& kernel_;
+    const Box<D>& grid_;
+    const CaseSetup& setup_;
+    EquationOfState eos_;
+    Vec<D> gravity_;
+    // Built once even when threads ask at the same time (a parallel loop over stations or grid nodes).
+    mutable std::once_flag neighboursBuilt_, fluidBuilt_;
+    mutable std::unique_ptr<NeighbourSearch<D>> neighbours_;
+    mutable std::unique_ptr<PointSearch<D>> fluid_;
+};
+
+// What a function knows besides its entry.
+struct FunctionContext {
+    std::string name;                     // the entry's name, the folder under postProcessing/
+    std::filesystem::path caseDir;
+    std::string startName;                // the first time sampled: postProcessing/<name>/<startName>/
+    const CaseSetup* setup = nullptr;     // the case (dimension, walls, gravity, dx), for checks at construction
+    bool everyTime = false;               // sluicePostProcess: sample every time given, whatever the interval
+};
+
+template <int D> class FunctionObject {
+public:
+    // Reads `interval` (required, except for a function sluicePostProcess builds from its type name alone).
+    FunctionObject(const Dict& entry, const FunctionContext& context);
+    virtual ~FunctionObject() = default;
+    FunctionObject(const FunctionObject&) = delete;
+    FunctionObject& operator=(const FunctionObject&) = delete;
+
+    const std::string& name() const { return context_.name; }
+    // Samples at the first call and then once the time has reached the next sampling instant (every call when
+    // post-processing). Output goes to disk before it returns: appended and flushed, or written atomically.
+    void execute(const Snapshot<D>& snapshot);
+
+protected:
+    virtual void sample(const Snapshot<D>& snapshot) = 0;
+    const FunctionContext& context() const { return context_; }
+    // postProcessing/<name>/<startName>/, created on first use.
+    std::filesystem::path outputDirectory() const;
+    // "sampled every 0.01 s" or "sampled at each time directory sluicePostProcess was given", for the headers.
+    std::string sampling() const;
+    // The CSV file <outputDirectory>/<file>, opened (truncated) on the first sample with the `#` header lines
+    // and the column line.
+    CsvFile& csv(const std::string& file, const std::string& header, const std::string& columns);
+
+private:
+    FunctionContext context_;
+    double interval_ = 0;
+    double nextTime_ = 0;
+    bool started_ = false;
+    CsvFile csv_;
+};
+
+struct FunctionType {
+    std::string name;
+    std::string description;
+    bool needsParameters = true;          // false: `sluicePostProcess -func TYPE` runs it with its defaults
+    std::function<std::unique_ptr<FunctionObject<2>>(const Dict&, const FunctionContext&)> make2;
+    std::function<std::unique_ptr<FunctionObject<3>>(const Dict&, const FunctionContext&)> make3;
+};
+
+class FunctionRegistry {
+public:
+    static std::vector<FunctionType>& types();
+    static const FunctionType* find(const std::string& type);
+    static std::vector<std::string> names();      // sorted
+    // Builds the function of an entry whose `type` names a registered type (ControlDict::parse checked it).
+    template <int D>
+    static std::unique_ptr<FunctionObject<D>> make(const Dict& entry, const FunctionContext& context);
+};
+
+template <template <int> class F> struct RegisterFunction {
+    RegisterFunction(std::string name, std::string description, bool needsParameters) {
+        FunctionRegistry::types().push_back(
+            {std::move(name), std::move(description), needsParameters,
+             [](const Dict& e, const FunctionContext& c) -> std::unique_ptr<FunctionObject<2>> {
+                 return std::make_unique<F<2>>(e, c);
+             },
+             [](const Dict& e, const FunctionContext& c) -> std::unique_ptr<FunctionObject<3>> {
+                 return std::make_unique<F<3>>(e, c);
+             }});
+    }
+};
+
+// Helpers the functions share.
+// "[0.5, 0.25]"
+template <int D> std::string pointText(const Vec<D>& x);
+// The points of a `points:` key, each of D coordinates.
+template <int D> std::vector<Vec<D>> readPoints(const Dict& entry, const std::string& key);
+// Sums over the fluid within the kernel support of x of V_j W, V_j W p_j, V_j W rho_j and V_j W v_j.
+template <int D> struct KernelSums {
+    double w = 0, p = 0, rho = 0;
+    Vec<D> U = Vec<D>::Zero();
+};
+template <int D> KernelSums<D> kernelSums(const Snapshot<D>& s, const Vec<D>& x);
+// sum_j V_j W at x, over the fluid.
+template <int D> double kernelVolume(const Snapshot<D>& s, const Vec<D>& x);
+
+} // namespace sluice

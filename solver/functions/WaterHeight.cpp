@@ -1,0 +1,110 @@
+// waterHeight: the free-surface height at stations, as wave gauges measure it. The vertical is the axis of
+// gravity (pointing against it); a station gives the horizontal coordinates, [x] in 2-D, [x, y] in 3-D. Along the
+// vertical line through a station the fluid fraction is the kernel-interpolated volume of the fluid,
+//   phi(x) = sum_j V_j W(|x - x_j|),
+// 1 in the bulk (its mean over a lattice cell is the kernel's integral) and 1/2 on a flat free surface, half a
+// spacing above the top particles.
+// The height is the highest level where phi falls to 1/2: scanned down from 2h above the highest fluid particle in
+// steps of dx/4, then bisected to dx/1000. A line through no fluid (phi < 1/2 everywhere) reads NaN.
+//   gauges: { type: waterHeight, points: [[0.5], [1.0]], interval: 0.01 }
+#include "functions/FunctionObject.hpp"
+
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
+#include <limits>
+
+namespace sluice {
+
+template <int D> class WaterHeight : public FunctionObject<D> {
+public:
+    WaterHeight(const Dict& entry, const FunctionContext& context) : FunctionObject<D>(entry, context) {
+        entry.allowOnly({"type", "points", "interval"});
+        const auto& g = context.setup->physics.gravity;
+        int axes = 0;
+        for (int k = 0; k < D; ++k)
+            if (g[k] != 0) vertical_ = k, ++axes;
+        if (axes != 1)
+            entry.fail("type", fmt::format("waterHeight needs gravity along one coordinate axis; constant/"
+                                           "physicalProperties has gravity [{}]",
+                                           fmt::join(g.begin(), g.begin() + D, ", ")));
+        up_ = g[vertical_] < 0 ? 1.0 : -1.0;
+        for (const auto& p : entry.pointList("points", D - 1)) {
+            Vec<D> x = Vec<D>::Zero();
+            for (int k = 0, m = 0; k < D; ++k)
+                if (k != vertical_) x[k] = p[static_cast<std::size_t>(m++)];
+            stations_.push_back(x);
+        }
+    }
+
+private:
+    void sample(const Snapshot<D>& s) override {
+        const char v = "xyz"[vertical_];
+        std::string header = fmt::format(
+            "# waterHeight '{}': free-surface {} (m) at each station: the highest level on the vertical line where the "
+            "fluid fraction phi = sum_j V_j W over the fluid falls to 0.5, scanned down from 2h above the fluid in "
+            "steps of dx/4 (dx = {} m) and bisected; NaN where phi < 0.5 on the whole line; {}\n",
+            this->name(), v, s.setup().dx, this->sampling());
+        std::string columns = "time";
+        for (std::size_t k = 0; k < stations_.size(); ++k) {
+            Vec<D> x = stations_[k];
+            std::string at;
+            for (int a = 0, m = 0; a < D; ++a)
+                if (a != vertical_) at += fmt::format("{}{} = {}", m++ ? ", " : "", "xyz"[a], x[a]);
+            header += fmt::format("# station {}: {}\n", k, at);
+            columns += fmt::format(",{}{}", v, k);
+        }
+        auto& out = this->csv("waterHeight.csv", header, columns);
+
+        const auto& P = s.particles();
+        std::string row = fmt::format("{:.9g}", s.time());
+        if (P.nFluid == 0) {
+            for (std::size_t k = 0; k < stations_.size(); ++k) row += ",nan";
+            out.row(row);
+            return;
+        }
+        double top = -std::numeric_limits<double>::infinity(), bottom = -top;
+        for (std::size_t i = 0; i < P.nFluid; ++i) {
+            top = std::max(top, up_ * P.pos[i][vertical_]);
+            bottom = std::min(bottom, up_ * P.pos[i][vertical_]);
+        }
+        const double reach = s.kernel().support(), step = 0.25 * s.setup().dx;
+        std::vector<double> heights(stations_.size());
+        tbb::parallel_for(tbb::blocked_range<std::size_t>(0, stations_.size()), [&](const auto& r) {
+            for (std::size_t k = r.begin(); k != r.end(); ++k) {
+                Vec<D> x = stations_[k];
+                // phi at the level u, counted upwards
+                auto phi = [&](double u) {
+                    x[vertical_] = up_ * u;
+                    return kernelVolume(s, x);
+                };
+                heights[k] = std::numeric_limits<double>::quiet_NaN();
+                for (double above = top + reach, u = above - step; u >= bottom - reach; above = u, u -= step) {
+                    if (phi(u) < 0.5) continue;
+                    double lo = u, hi = above;   // phi(lo) >= 0.5 > phi(hi)
+                    while (hi - lo > 1e-3 * s.setup().dx) {
+                        const double mid = 0.5 * (lo + hi);
+                        (phi(mid) >= 0.5 ? lo : hi) = mid;
+                    }
+                    heights[k] = up_ * 0.5 * (lo + hi);
+                    break;
+                }
+            }
+        });
+        for (double h : heights) row += fmt::format(",{:.9g}", h);
+        out.row(row);
+    }
+
+    int vertical_ = D - 1;
+    double up_ = 1;
+    std::vector<Vec<D>> stations_;
+};
+
+namespace {
+const RegisterFunction<WaterHeight> registered{
+    "waterHeight", "free-surface height at stations: highest level where the fluid fraction is 0.5", true};
+}
+
+} // namespace sluice

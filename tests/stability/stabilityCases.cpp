@@ -1,0 +1,187 @@
+// stabilityCases: hard cases run long enough to show trouble, each checked at every written time for
+//   - no NaN or Inf in any field (the solver also stops on one),
+//   - no fluid particle outside the fluid's container (through a wall, or out of the domain): zero,
+//   - the density error max |rho/rho0 - 1| under the case's bound,
+//   - the total energy E = sum m (|v|^2/2 - g.x + e(rho)) never above its initial value by more than the case's
+//     tolerance (no case has an energy source: walls are fixed, there is no inflow),
+//   - no particle pair closer than 0.3 dx (clumping from the tensile instability).
+// `stabilityCases` runs the short versions (CI); `stabilityCases -full` the lengths the cases are named for.
+// Prints one table row per case and exits non-zero when any check fails.
+#include "../physics/TestCase.hpp"
+#include "core/Simulation.hpp"
+
+#include <fmt/format.h>
+
+#include <chrono>
+#include <cstring>
+#include <functional>
+#include <iostream>
+#include <random>
+
+using namespace sluice;
+
+namespace {
+
+struct Bounds {
+    double densityError;       // max |rho/rho0 - 1|
+    double energyRise;         // max (E - E0) / E0
+};
+
+struct StabilityCase {
+    std::string name;
+    std::string tutorial;
+    int dimension;
+    std::function<void(cases::TestCase&)> edit;     // applied before generating the particles
+    std::function<void(cases::TestCase&)> perturb;  // applied to 0/ after generating (may be empty)
+    double shortEnd, fullEnd;                       // s
+    Vec<2> containerLo, containerHi;                // where the fluid must stay (2-D cases)
+    Bounds bounds;
+};
+
+struct Measured {
+    bool finite = true;
+    std::size_t escaped = 0;
+    double densityError = 0, energyRise = 0, closestPair = 1e300;   // closest pair in dx
+    double end = 0, wall = 0;
+    long steps = 0;
+    std::size_t particles = 0;
+    bool ran = false;
+};
+
+template <int D> double totalEnergy(const TimeState<D>& s, const EquationOfState& eos, const Vec<D>& g) {
+    const auto& P = s.particles;
+    double e = 0;
+    for (std::size_t i = 0; i < P.nFluid; ++i)
+        e += P.mass[i] * (0.5 * P.vel[i].squaredNorm() - g.dot(P.pos[i]) + eos.internalEnergy(P.rho[i]));
+    return e;
+}
+
+// The closest fluid-fluid or fluid-wall pair, in units of dx.
+template <int D> double closestPair(const Particles<D>& P, const Box<D>& grid, double dx) {
+    NeighbourSearch<D> search(grid, 2.0 * dx);
+    search.build(P.pos, P.nFluid);
+    double closest = 1e300;
+    for (std::size_t i = 0; i < P.nFluid; ++i)
+        for (std::size_t k = search.rowBegin(i); k < search.rowEnd(i); ++k)
+            closest = std::min(closest, grid.separation(P.pos[i], P.pos[search.neighbours()[k]]).norm());
+    return closest / dx;
+}
+
+Measured run(const StabilityCase& c, bool full) {
+    cases::TestCase tc(c.tutorial, "stability." + c.name);
+    c.edit(tc);
+    tc.set("system/controlDict", "endTime", fmt::format("{}", full ? c.fullEnd : c.shortEnd));
+    tc.set("system/controlDict", "writeInterval", fmt::format("{}", (full ? c.fullEnd : c.shortEnd) / 40));
+    tc.generate<2>();
+    if (c.perturb) c.perturb(tc);
+    Measured m;
+    const auto start = std::chrono::steady_clock::now();
+    const int status = tc.run();
+    m.wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    m.ran = true;
+    if (status != 0) {
+        m.finite = tc.log().find("non-finite") == std::string::npos;
+        std::cerr << tc.log();
+    }
+    const PhysicalProperties physics = PhysicalProperties::read(tc.dir());
+    const EquationOfState eos = physics.equationOfState();
+    const Vec<2> g(physics.gravity[0], physics.gravity[1]);
+    double e0 = 0;
+    for (const auto& [t, name] : tc.times()) {
+        const auto s = tc.read<2>(name);
+        const auto& P = s.particles;
+        if (name == "0") e0 = totalEnergy(s, eos, g);
+        for (std::size_t i = 0; i < P.nFluid; ++i) {
+            bool finite = P.pos[i].allFinite() && P.vel[i].allFinite() && std::isfinite(P.rho[i]) && std::isfinite(P.p[i]);
+            m.finite = m.finite && finite;
+            if (!((P.pos[i].array() > c.containerLo.array()).all() && (P.pos[i].array() < c.containerHi.array()).all())) ++m.escaped;
+            m.densityError = std::max(m.densityError, std::abs(P.rho[i] / physics.rho0 - 1));
+        }
+        m.energyRise = std::max(m.energyRise, (totalEnergy(s, eos, g) - e0) / std::abs(e0));
+        const Box<2> grid = caseGrid(physics, P, 2 * s.info.spacing);
+        m.closestPair = std::min(m.closestPair, closestPair(P, grid, s.info.spacing));
+        m.end = t;
+        m.steps = s.info.step;
+        m.particles = P.nFluid;
+    }
+    return m;
+}
+
+std::vector<StabilityCase> stabilityCases() {
+    const double H = 0.6, g = 9.81, T = std::sqrt(H / g);   // the dam break's length and time scales
+    auto damBreak = [](double dx) {
+        return [dx](cases::TestCase& c) { c.set("system/particleDict", "dx", fmt::format("{}", dx)); };
+    };
+    const Vec<2> tankLo(0, 0), tankHi(3.22, 1.8);
+    std::vector<StabilityCase> list;
+    // Impact on the far wall (T 2.5), the overturning jet and its re-entry (T 5-6), sloshing back (T 8-20).
+    list.push_back({"damBreak H/30 to T 20", "damBreak2D", 2, damBreak(0.02), {}, 6 * T, 20 * T, tankLo, tankHi, {0.08, 1e-3}});
+    list.push_back({"damBreak H/10 to T 20", "damBreak2D", 2, damBreak(0.06), {}, 6 * T, 20 * T, tankLo, tankHi, {0.08, 1e-3}});
+    list.push_back({"damBreak H/60 to T 20", "damBreak2D", 2, damBreak(0.01), {}, 3 * T, 20 * T, tankLo, tankHi, {0.08, 1e-3}});
+    // Still water, H = 0.9 m, g = 1: T = sqrt(H/g) = 0.95 s.
+    list.push_back({"still water to T 100", "hydrostaticTank2D", 2, [](cases::TestCase&) {}, {}, 20 * 0.9487, 100 * 0.9487,
+                    Vec<2>(0, 0), Vec<2>(2, 1.2), {0.02, 1e-4}});
+    // The same tank closed and brim-full, every particle moved randomly by up to 0.2 dx.
+    list.push_back({"perturbed lattice 0.2 dx", "hydrostaticTank2D", 2,
+                    [](cases::TestCase& c) {
+                        c.write("system/particleDict",
+                                "dx: 0.03\nregions:\n  - { type: tank, wall: tank, min: [0, 0], max: [2, 0.9], layers: 3 }\n"
+                                "  - { type: box, fluid: water, min: [0, 0], max: [2, 0.9], hydrostatic: true }\n");
+                    },
+                    [](cases::TestCase& c) {
+                        auto s = c.read<2>("0");
+                        std::mt19937 random(2017);
+                        std::uniform_real_distribution<double> unit(-1, 1);
+                        const double dx = s.info.spacing;
+                        for (std::size_t i = 0; i < s.particles.nFluid; ++i) {
+                            Vec<2> d(unit(random), unit(random));
+                            while (d.norm() > 1) d = Vec<2>(unit(random), unit(random));
+                            s.particles.pos[i] += 0.2 * dx * d;
+                        }
+                        writeTimeDirectory(c.dir(), "0", s);
+                    },
+                    10 * 0.9487, 100 * 0.9487, Vec<2>(0, 0), Vec<2>(2, 0.9), {0.02, 1e-4}});
+    // Taylor-Green at Re = 1000 (nu = 1e-3), periodic: the container is the periodic box.
+    list.push_back({"Taylor-Green Re 1000 to t 5", "taylorGreen2D", 2,
+                    [](cases::TestCase& c) {
+                        c.write("constant/physicalProperties",
+                                "dimension: 2\nfluids:\n  fluid: { rho0: 1, nu: 0.001, eos: { type: linear, c0: 10 } }\n"
+                                "periodic: [x, y]\ndomain: { min: [0, 0], max: [1, 1] }\n");
+                    },
+                    {}, 1.0, 5.0, Vec<2>(-0.02, -0.02), Vec<2>(1.02, 1.02), {0.02, 1e-3}});   // positions wrap once a step: dx of slack
+    // A block 0.4 x 0.1 m at 10 m/s into the wall at x = 1, c0 = 33.3 m/s: impact at 0.3 c0, no gravity. The
+    // water-hammer density rise is U / c0 = 0.3.
+    list.push_back({"jet at 0.3 c0 on a wall", "hydrostaticTank2D", 2,
+                    [](cases::TestCase& c) {
+                        c.write("constant/physicalProperties",
+                                "dimension: 2\ngravity: [0, 0]\nfluids:\n  water: { rho0: 1000, nu: 0, eos: { type: linear, "
+                                "c0: 33.333 } }\nwalls:\n  tank: { noSlip: false }\n");
+                        c.write("system/particleDict",
+                                "dx: 0.01\nregions:\n  - { type: tank, wall: tank, min: [0, 0], max: [1, 0.5], layers: 3 }\n"
+                                "  - { type: box, fluid: water, min: [0.1, 0.2], max: [0.5, 0.3], velocity: [10, 0] }\n");
+                        c.append("system/controlDict", "maxDensityError: 0.5\n");
+                    },
+                    {}, 0.1, 0.5, Vec<2>(0, 0), Vec<2>(1, 0.5), {0.45, 1e-3}});
+    return list;
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+    const bool full = argc > 1 && std::strcmp(argv[1], "-full") == 0;
+    fmt::print("{:<30} {:>8} {:>7} {:>7} {:>6} {:>8} {:>13} {:>13} {:>8} {:>7}  {}\n", "case", "fluid", "t end", "steps",
+               "finite", "escaped", "max|drho|", "energy rise", "pair/dx", "wall s", "result");
+    bool allPass = true;
+    for (const auto& c : stabilityCases()) {
+        const Measured m = run(c, full);
+        const bool pass = m.finite && m.escaped == 0 && m.densityError <= c.bounds.densityError &&
+                          m.energyRise <= c.bounds.energyRise && m.closestPair >= 0.3 &&
+                          m.end >= (full ? c.fullEnd : c.shortEnd) * (1 - 1e-9);
+        allPass = allPass && pass;
+        fmt::print("{:<30} {:>8} {:>7.3g} {:>7} {:>6} {:>8} {:>5.3f} < {:<5.3g} {:>+5.0e} < {:<5.0e} {:>8.2f} {:>7.0f}  {}\n",
+                   c.name, m.particles, m.end, m.steps, m.finite ? "yes" : "NO", m.escaped, m.densityError,
+                   c.bounds.densityError, m.energyRise, c.bounds.energyRise, m.closestPair, m.wall, pass ? "pass" : "FAIL");
+        std::fflush(stdout);
+    }
+    return allPass ? 0 : 1;
+}

@@ -1,0 +1,2 @@
+add_executable(sluicePostProcess sluicePostProcess.cpp)
+target_link_libraries(sluicePostProcess PRIVATE sluice)
