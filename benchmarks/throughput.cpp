@@ -33,11 +33,14 @@ int main(int argc, char** argv) {
                    {{"particles", "N", "fluid particles (default 80000)"},
                     {"threads", "T", "threads (default 2)"},
                     {"steps", "S", "acoustic steps to time (default 400)"},
+                    {"keepLastGood", "0|1", "copy the state before each advection step, as sluice does for its "
+                                            "stability monitors (default 1)"},
                     {"tutorial", "DIR", "the damBreak2D case to size (default tutorials/damBreak2D)"}});
     try {
         if (!args.parse(argc, argv)) return 0;
         const int target = args.getInt("particles", 80000), threads = args.getInt("threads", 2);
         const long steps = args.getInt("steps", 400);
+        const bool keepLastGood = args.getInt("keepLastGood", 1) != 0;
         const fs::path tutorial = args.get("tutorial", "tutorials/damBreak2D");
         tbb::global_control limit(tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(threads));
 
@@ -78,16 +81,20 @@ int main(int argc, char** argv) {
         grid.hi.array() += support;
         Simulation<2> sim(setup, std::move(generated.particles), grid, 0.0, 0);
 
+        Particles<2> lastGood;
         const auto start = std::chrono::steady_clock::now();
-        while (sim.statistics().acousticSteps < steps && sim.statistics().finite) sim.advance(1e9);
+        while (sim.statistics().acousticSteps < steps && sim.statistics().finite) {
+            if (keepLastGood) lastGood = sim.particles();
+            sim.advance(1e9);
+        }
         const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
         if (!sim.statistics().finite) throw std::runtime_error("the solution became non-finite");
         const double peakMb = peakRssMb();
         const long done = sim.statistics().acousticSteps;
-        fmt::print("throughput case=damBreak2D particles={} threads={} steps={} seconds={:.3f} "
+        fmt::print("throughput case=damBreak2D particles={} threads={} keepLastGood={} steps={} seconds={:.3f} "
                    "particle_steps_per_s={:.4g} peak_rss_mb={:.1f} bytes_per_particle={:.0f}\n",
-                   nFluid, threads, done, seconds, static_cast<double>(nFluid) * static_cast<double>(done) / seconds,
+                   nFluid, threads, int(keepLastGood), done, seconds, static_cast<double>(nFluid) * static_cast<double>(done) / seconds,
                    peakMb, (peakMb - baselineMb) * 1024.0 * 1024.0 / static_cast<double>(sim.particles().size()));
         return 0;
     } catch (const std::exception& e) {

@@ -52,3 +52,12 @@ target_link_libraries(caseFuzzer PRIVATE sluiceCaseFuzz)
 add_executable(stabilityCases stability/stabilityCases.cpp)
 target_link_libraries(stabilityCases PRIVATE sluice sluiceParticleGenerator GTest::gtest)
 target_compile_definitions(stabilityCases PRIVATE SLUICE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# Validation against experiments and exact solutions (tests/validation/reference): the short versions of the
+# validations that meet their bounds run here; tests/validation/runValidation runs all of them at full
+# resolution and writes the report with its plots (P1 and the hydrostatic profile miss theirs: issue 4).
+add_executable(validationCases validation/validationCases.cpp)
+target_link_libraries(validationCases PRIVATE sluice sluiceParticleGenerator GTest::gtest)
+target_compile_definitions(validationCases PRIVATE SLUICE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_test(NAME validation COMMAND validationCases -cases martinMoyce,taylorGreen -out ${CMAKE_BINARY_DIR}/validation-short)
+set_tests_properties(validation PROPERTIES LABELS validation TIMEOUT 1200)

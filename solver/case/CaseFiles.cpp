@@ -184,7 +184,7 @@ ControlDict ControlDict::parse(const Dict& d) {
         d.fail("writePrecision", fmt::format("must be between 1 and 17, got {}", c.writePrecision));
     c.runTimeModifiable = d.getOr<bool>("runTimeModifiable", true);
     c.logInterval = d.positiveOr("logInterval", 5.0);
-    c.maxDensityError = d.positiveOr("maxDensityError", 0.1);
+    c.maxDensityError = d.positiveOr("maxDensityError", 0.3);
     const Dict functions = d.subOrEmpty("functions");
     for (const auto& name : functions.keys()) {
         const Dict entry = functions.sub(name);

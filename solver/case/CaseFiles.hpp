@@ -82,7 +82,9 @@ struct ControlDict {
     int writePrecision = 6;
     bool runTimeModifiable = true;
     double logInterval = 5.0;           // wall-clock seconds between progress lines
-    double maxDensityError = 0.1;       // the run stops when max |rho/rho0 - 1| exceeds this (weakly compressible: ~0.01)
+    // The run stops when max |rho/rho0 - 1| exceeds this. An impact at speed U compresses by U / c0 (water hammer),
+    // 0.1 at c0 = 10 Umax, on single particles at a corner: three times that is a blow-up, not an impact.
+    double maxDensityError = 0.3;
     std::vector<std::pair<std::string, Dict>> functions;   // function objects run during the solve, by name
 
     static ControlDict read(const std::filesystem::path& caseDir);

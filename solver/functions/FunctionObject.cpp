@@ -60,7 +60,8 @@ template <int D> std::filesystem::path FunctionObject<D>::outputDirectory() cons
 
 template <int D> std::string FunctionObject<D>::sampling() const {
     return context_.everyTime ? "sampled at each time directory given to sluicePostProcess"
-                              : fmt::format("sampled every {} s", interval_);
+                              : fmt::format("sampled every {} s (at the end of the first advection step at or "
+                                            "after each instant; the time column has the exact times)", interval_);
 }
 
 template <int D>

@@ -127,13 +127,16 @@ before=$(ls "$work/long" | grep -cE '^[0-9.]+$')
 for k in $(seq 600); do [ "$(ls "$work/long" | grep -cE '^[0-9.]+$')" -gt "$before" ] && break; sleep 0.1; done
 sed -i 's/^writeInterval:.*/writeInterval: 0.25/' "$work/long/system/controlDict"
 quarterWritten() { ls "$work/long" | grep -qE '\.(25|75)$'; }
-for k in $(seq 600); do quarterWritten && break; sleep 0.1; done   # up to 60 s on a loaded machine
+# Seen while running: purgeWrite 2 keeps only the last two times, and the final writeNow time can push the
+# last quarter out of them.
+quarterSeen=false
+for k in $(seq 600); do quarterWritten && { quarterSeen=true; break; }; sleep 0.1; done   # up to 60 s on a loaded machine
 sed -i 's/^stopAt:.*/stopAt: writeNow/' "$work/long/system/controlDict"
 wait $pid; rc=$?
 check "stopAt writeNow edited in while running stops the run cleanly" test $rc -eq 0
 check "the log says it stopped for stopAt writeNow" grep -q "Stopped: stopAt writeNow" "$work/long/log"
 check "a writeInterval edited in takes effect" grep -q "writeInterval 0.25" "$work/long/log"
-check "times on the new quarter grid are written" quarterWritten
+check "times on the new quarter grid are written" $quarterSeen
 
 # SIGKILL at random instants, many of them during writes (a write every 0.02 s of simulated time): the latest
 # complete time directory always reads back and particles.pvd lists only complete times.
@@ -205,5 +208,23 @@ check "a -time that selects no time directory is one line" test $rc -ne 0 -a "$(
 "$bin/sluicePostProcess" -case "$post" -func tank -latestTime >/dev/null 2>"$work/err"; rc=$?
 check "an unreadable time directory is one line naming the file" test $rc -ne 0 -a "$(cat "$work/err")" = \
     "error: $post/1/particles.vtp: empty file"
+
+# The 3-D tutorial from its STL files to the probe CSVs, coarse (dx = 0.05 m) and short (0.05 s).
+obstacle=$work/tutorials/obstacle
+mkdir -p "$obstacle"
+cp -r "$src/tutorials/damBreakObstacle3D/"{system,constant,Allrun,Allclean} "$obstacle"   # not a run's output
+sed -i 's/^dx:.*/dx: 0.05/' "$obstacle/system/particleDict"
+sed -i 's/^endTime:.*/endTime: 0.05/; s/^writeInterval:.*/writeInterval: 0.05/' "$obstacle/system/controlDict"
+(cd "$obstacle" && SLUICE_BUILD="$(dirname "$bin")" ./Allrun >/dev/null 2>&1); rc=$?
+check "damBreakObstacle3D: Allrun succeeds from the STL files" test $rc -eq 0
+check "damBreakObstacle3D: particles from both STL surfaces" grep -qE "fluid and [0-9]+ wall particles" "$obstacle/log.sluiceParticles"
+rows() { grep -vc '^#\|^time' "$1"; }
+# Functions sample at the end of advection steps: at dx = 0.05 m a step (5 ms) is longer than the probes' interval.
+check "damBreakObstacle3D: P1-P8 sampled every step" test "$(rows "$obstacle/postProcessing/pressure/0/probes.csv")" -ge 10
+check "damBreakObstacle3D: H1-H4 sampled" test "$(rows "$obstacle/postProcessing/height/0/waterHeight.csv")" -ge 5
+reservoirHeight() {   # H4 stands in the undisturbed part of the column: 0.55 m within dx
+    awk -F, '!/^#/ && !/^time/ { h = $5 } END { exit !(h > 0.50 && h < 0.60) }' "$obstacle/postProcessing/height/0/waterHeight.csv"
+}
+check "damBreakObstacle3D: H4 reads the column height" reservoirHeight
 
 [ $fails -eq 0 ] || { echo "$fails check(s) failed"; exit 1; }

@@ -204,6 +204,67 @@ void setFluidState(const Dict& r, const PhysicalProperties& physics, const Vec<D
     }
 }
 
+// A region of a shape type: removes the earlier fluid it claims from `seeds` and returns its lattice points
+// (none for a cut); `body` is the wall body, or -1 for fluid.
+template <int D>
+std::vector<Vec<D>> shapeRegion(const Dict& r, const std::string& type, const PhysicalProperties& physics, double dx,
+                            const fs::path& caseDir, std::vector<Seed<D>>& seeds, int& body) {
+    r.allowOnly(shapeKeys(type));
+    const bool isFluid = r.has("fluid"), isWall = r.has("wall"), isCut = r.getOr<bool>("cut", false);
+    if (int(isFluid) + int(isWall) + int(r.has("cut")) != 1)
+        r.failHere("a region gives exactly one of 'fluid: NAME', 'wall: NAME' or 'cut: true'");
+    if (r.has("cut") && !isCut) r.fail("cut", "a cut region says 'cut: true'");
+    if (isFluid && r.get<std::string>("fluid") != physics.fluidName)
+        r.fail("fluid", fmt::format("no fluid '{}' in constant/physicalProperties; valid fluids: {}",
+                                    r.get<std::string>("fluid"), physics.fluidName));
+    if (isWall) body = wallBody(r, physics);
+    if (!isFluid)
+        for (const char* key : {"hydrostatic", "velocity", "initialFlow"})
+            if (r.has(key)) r.fail(key, "only a fluid region has an initial state");
+    if (!isWall)
+        for (const char* key : {"layers", "side"})
+            if (r.has(key)) r.fail(key, "only a wall region has layers");
+    int layers = 0;
+    bool outside = false;
+    if (r.has("layers")) {
+        layers = r.get<int>("layers");
+        if (layers < 1) r.fail("layers", fmt::format("must be at least 1, got {}", layers));
+        if (!r.has("side"))
+            r.failHere("wall layers lie on one side of the surface: give 'side: inside' or 'side: outside'");
+        outside = r.choice("side", {"inside", "outside"}) == "outside";
+    } else if (r.has("side")) {
+        r.fail("side", "needs 'layers: N' (without layers the wall fills the shape)");
+    }
+
+    const Shape<D> shape = readShape<D>(r, type, caseDir);
+    const double thickness = layers * dx, band = clearance * dx;
+    const Vec<D> lo = shape.lo.array() - (outside ? thickness : 0.0);
+    const Vec<D> hi = shape.hi.array() + (outside ? thickness : 0.0);
+    checkCount<D>(r, lo, hi, dx);
+    const auto& d = shape.distance;
+    // Earlier fluid can only be claimed within the region's reach of its bounding box.
+    const double reach = thickness + band + 0.01 * dx;
+    auto near = [&](const Vec<D>& x) {
+        return ((x.array() >= shape.lo.array() - reach) && (x.array() <= shape.hi.array() + reach)).all();
+    };
+    if (isCut) {
+        if (removeFluid(seeds, [&](const Vec<D>& x) { return near(x) && d(x) <= 0; }) == 0)
+            r.fail("cut", "this cut region removes no fluid particle");
+        return {};
+    }
+    const auto count = latticeCount<D>(lo, hi, dx);
+    if (outside) {
+        removeFluid(seeds, [&](const Vec<D>& x) {
+            if (!near(x)) return false;
+            const double s = d(x);
+            return s > -band && s <= thickness + band;
+        });
+        return shapePoints<D>(lo, count, dx, d, reach, [&](double s) { return s > 0 && s <= thickness; });
+    }
+    removeFluid(seeds, [&](const Vec<D>& x) { return near(x) && d(x) < band; });
+    return shapePoints<D>(lo, count, dx, d, reach, [&](double s) { return s <= 0 && (layers == 0 || s >= -thickness); });
+}
+
 } // namespace
 
 int caseDimension(const fs::path& caseDir) { return PhysicalProperties::read(caseDir).dimension; }
@@ -228,61 +289,8 @@ template <int D> GeneratedCase<D> generateParticles(const fs::path& caseDir) {
             points = tankWalls<D>(r, dx, shell);
             removeFluid(seeds, shell);
         } else {
-            r.allowOnly(shapeKeys(type));
-            const bool isFluid = r.has("fluid"), isWall = r.has("wall"), isCut = r.getOr<bool>("cut", false);
-            if (int(isFluid) + int(isWall) + int(r.has("cut")) != 1)
-                r.failHere("a region gives exactly one of 'fluid: NAME', 'wall: NAME' or 'cut: true'");
-            if (r.has("cut") && !isCut) r.fail("cut", "a cut region says 'cut: true'");
-            if (isFluid && r.get<std::string>("fluid") != physics.fluidName)
-                r.fail("fluid", fmt::format("no fluid '{}' in constant/physicalProperties; valid fluids: {}",
-                                            r.get<std::string>("fluid"), physics.fluidName));
-            if (isWall) body = wallBody(r, physics);
-            if (!isFluid)
-                for (const char* key : {"hydrostatic", "velocity", "initialFlow"})
-                    if (r.has(key)) r.fail(key, "only a fluid region has an initial state");
-            if (!isWall)
-                for (const char* key : {"layers", "side"})
-                    if (r.has(key)) r.fail(key, "only a wall region has layers");
-            int layers = 0;
-            bool outside = false;
-            if (r.has("layers")) {
-                layers = r.get<int>("layers");
-                if (layers < 1) r.fail("layers", fmt::format("must be at least 1, got {}", layers));
-                if (!r.has("side")) r.failHere("wall layers lie on one side of the surface: give 'side: inside' or 'side: outside'");
-                outside = r.choice("side", {"inside", "outside"}) == "outside";
-            } else if (r.has("side")) {
-                r.fail("side", "needs 'layers: N' (without layers the wall fills the shape)");
-            }
-
-            const Shape<D> shape = readShape<D>(r, type, caseDir);
-            const double thickness = layers * dx, band = clearance * dx;
-            const Vec<D> lo = shape.lo.array() - (outside ? thickness : 0.0);
-            const Vec<D> hi = shape.hi.array() + (outside ? thickness : 0.0);
-            checkCount<D>(r, lo, hi, dx);
-            const auto& d = shape.distance;
-            // Earlier fluid can only be claimed within the region's reach of its bounding box.
-            const double reach = thickness + band + 0.01 * dx;
-            auto near = [&](const Vec<D>& x) {
-                return ((x.array() >= shape.lo.array() - reach) && (x.array() <= shape.hi.array() + reach)).all();
-            };
-            if (isCut) {
-                if (removeFluid(seeds, [&](const Vec<D>& x) { return near(x) && d(x) <= 0; }) == 0)
-                    r.fail("cut", "this cut region removes no fluid particle");
-                continue;
-            }
-            const auto count = latticeCount<D>(lo, hi, dx);
-            if (outside) {
-                removeFluid(seeds, [&](const Vec<D>& x) {
-                    if (!near(x)) return false;
-                    const double s = d(x);
-                    return s > -band && s <= thickness + band;
-                });
-                points = shapePoints<D>(lo, count, dx, d, reach, [&](double s) { return s > 0 && s <= thickness; });
-            } else {
-                removeFluid(seeds, [&](const Vec<D>& x) { return near(x) && d(x) < band; });
-                points = shapePoints<D>(lo, count, dx, d, reach,
-                                        [&](double s) { return s <= 0 && (layers == 0 || s >= -thickness); });
-            }
+            points = shapeRegion<D>(r, type, physics, dx, caseDir, seeds, body);
+            if (points.empty() && r.getOr<bool>("cut", false)) continue;
         }
         if (points.empty()) r.fail("type", fmt::format("this {} region holds no lattice point at dx = {}", type, dx));
         const std::size_t first = seeds.size();

@@ -1,0 +1,332 @@
+// validationCases: Sluice against published experiments and exact solutions (../shared/reference, copied to
+// tests/validation/reference). Each case runs, measures, compares and writes, under OUT/<case>/,
+// the simulated series as CSV (with the reference beside it) and a gnuplot script for its PNG; every metric goes
+// to OUT/validation.md as a table row with its bound. `validationCases` runs the short versions,
+// `validationCases -full` the resolutions and lengths of the report, `-cases a,b` some of them; exits non-zero
+// when a metric is out of its bound.
+//   - dam break, square column (Martin & Moyce 1952, n^2 = 1): surge front Z(T) at three resolutions;
+//   - dam break 2H x H (Zhou 1999 / Buchner 2002): P1 first-impact time, first peak, quasi-static level, second peak;
+//   - hydrostatic tank: pressure profile against rho g (H - y), residual velocity after settling;
+//   - Taylor-Green, Re = 100: decay rate against -8 pi^2 / Re at three resolutions and three schemes, and its order.
+#include "../physics/TestCase.hpp"
+
+#include <fmt/format.h>
+#include <fmt/ostream.h>
+
+#include <cmath>
+#include <cstring>
+#include <fstream>
+#include <map>
+#include <numbers>
+
+using namespace sluice;
+namespace fs = std::filesystem;
+
+namespace {
+
+const fs::path referenceDir = fs::path(SLUICE_SOURCE_DIR) / "tests/validation/reference";
+
+// The numeric rows of a CSV (lines starting with '#' and the header skipped); `keep` selects by first field.
+std::vector<std::vector<double>> readCsv(const fs::path& file, const std::string& firstField = "") {
+    std::ifstream in(file);
+    if (!in) throw std::runtime_error("cannot read " + file.string());
+    std::vector<std::vector<double>> rows;
+    std::string line;
+    bool header = true;
+    while (std::getline(in, line)) {
+        if (line.empty() || line[0] == '#') continue;
+        if (header) { header = false; continue; }
+        std::stringstream fields(line);
+        std::string field;
+        std::vector<double> row;
+        bool first = true, keep = firstField.empty();
+        while (std::getline(fields, field, ',')) {
+            if (first && !firstField.empty()) keep = field == firstField;
+            else row.push_back(field.empty() || field == "nan" ? std::nan("") : std::stod(field));
+            first = false;
+        }
+        if (keep) rows.push_back(row);
+    }
+    return rows;
+}
+
+// Linear interpolation of y(x) on sorted samples; NaN outside.
+double interpolate(const std::vector<double>& x, const std::vector<double>& y, double at) {
+    for (std::size_t k = 1; k < x.size(); ++k)
+        if (x[k - 1] <= at && at <= x[k]) return y[k - 1] + (y[k] - y[k - 1]) * (at - x[k - 1]) / (x[k] - x[k - 1]);
+    return std::nan("");
+}
+
+struct Metric {
+    std::string validation, name;
+    double value, reference, bound;   // passes when |value - reference| <= bound; a NaN bound: reported only
+    std::string note;
+    bool bounded() const { return !std::isnan(bound); }
+    bool pass() const { return !bounded() || std::abs(value - reference) <= bound; }
+    std::string result() const { return bounded() ? (pass() ? "pass" : "FAIL") : "reported"; }
+};
+const double reportedOnly = std::nan("");
+
+class Report {
+public:
+    explicit Report(fs::path out) : out_(std::move(out)) { fs::create_directories(out_); }
+    void add(const Metric& m) {
+        metrics_.push_back(m);
+        fmt::print("{:<34} {:<48} {:>10.4g} {:>10.4g} {:>9.3g}  {}\n", m.validation, m.name, m.value, m.reference, m.bound,
+                   m.result());
+        std::fflush(stdout);
+    }
+    fs::path dir(const std::string& validation) const {
+        fs::create_directories(out_ / validation);
+        return out_ / validation;
+    }
+    bool write(bool full) const {
+        std::ofstream md(out_ / "validation.md");
+        fmt::print(md, "| validation | metric | Sluice | reference | bound | result | note |\n|---|---|---|---|---|---|---|\n");
+        bool all = true;
+        for (const auto& m : metrics_) {
+            fmt::print(md, "| {} | {} | {:.4g} | {:.4g} | {} | {} | {} |\n", m.validation, m.name, m.value,
+                       m.reference, m.bounded() ? fmt::format("± {:.3g}", m.bound) : "", m.pass() ? m.result() : "**FAIL**",
+                       m.note);
+            all = all && m.pass();
+        }
+        fmt::print(md, "\n({} run)\n", full ? "full" : "short");
+        return all;
+    }
+
+private:
+    fs::path out_;
+    std::vector<Metric> metrics_;
+};
+
+// A gnuplot script drawing simulated series against reference points, to <dir>/<name>.png.
+void plotScript(const fs::path& dir, const std::string& name, const std::string& title, const std::string& xlabel,
+                const std::string& ylabel, const std::vector<std::string>& plots) {
+    std::ofstream gp(dir / (name + ".gp"));
+    fmt::print(gp, "set terminal png size 900,560\nset output '{}'\nset datafile separator ','\nset key left top\n"
+                   "set grid\nset title '{}'\nset xlabel '{}'\nset ylabel '{}'\nplot {}\n",
+               (dir / (name + ".png")).string(), title, xlabel, ylabel, fmt::join(plots, ", \\\n     "));
+}
+
+// ---- dam break, square column: Martin & Moyce (1952) -------------------------------------------------------
+void martinMoyce(Report& report, bool full) {
+    const std::string name = "damBreak square column (Martin & Moyce)";
+    const fs::path dir = report.dir("martinMoyce");
+    const auto reference = readCsv(referenceDir / "martin_moyce_1952_front_n2_1_a2p25in.csv");
+    std::vector<double> Tr, Zr;
+    for (const auto& r : reference) Tr.push_back(r[0]), Zr.push_back(r[1]);
+    const double a = 0.3, g = 9.81, Tend = 3.0, scale = std::sqrt(a / g);
+    std::vector<std::string> plots = {fmt::format("'{}' using 1:2 with points pt 7 title 'Martin & Moyce 1952'",
+                                                  (referenceDir / "martin_moyce_1952_front_n2_1_a2p25in.csv").string())};
+    const std::vector<int> resolutions = full ? std::vector<int>{20, 40, 80} : std::vector<int>{20, 40};
+    for (const int n : resolutions) {
+        cases::TestCase c("damBreak2D", fmt::format("mm{}", n));
+        const double dx = a / n;
+        c.write("system/particleDict", fmt::format("dx: {}\nregions:\n"
+                                                   "  - {{ type: tank, wall: tank, min: [0, 0], max: [{}, {}], layers: 3 }}\n"
+                                                   "  - {{ type: box, fluid: water, min: [0, 0], max: [{}, {}], hydrostatic: true }}\n",
+                                                   dx, 6 * a, 2 * a, a, a));
+        c.set("system/controlDict", "endTime", fmt::format("{}", Tend * scale));
+        c.set("system/controlDict", "writeInterval", fmt::format("{}", Tend * scale));
+        std::ifstream in(c.dir() / "system/controlDict");
+        std::string text((std::istreambuf_iterator<char>(in)), {});
+        text = text.substr(0, text.find("functions:"));
+        text += fmt::format("functions:\n  front: {{ type: surgeFront, axis: x, interval: {} }}\n", 0.02 * scale);
+        c.write("system/controlDict", text);
+        c.generate<2>();
+        if (c.run() != 0) throw std::runtime_error("the Martin & Moyce run failed:\n" + c.log());
+        const auto rows = readCsv(c.dir() / "postProcessing/front/0/surgeFront.csv");
+        std::ofstream csv(dir / fmt::format("front_n{}.csv", n));
+        fmt::print(csv, "# surge front Z = x/a against T = t sqrt(g/a), a = {} m, a/dx = {}\nT,Z\n", a, n);
+        std::vector<double> T, Z;
+        for (const auto& r : rows) {
+            T.push_back(r[0] / scale), Z.push_back(r[1] / a);
+            fmt::print(csv, "{:.6g},{:.6g}\n", T.back(), Z.back());
+        }
+        double maxDev = 0, sum2 = 0;
+        int count = 0;
+        for (std::size_t k = 0; k < Tr.size(); ++k) {
+            const double z = interpolate(T, Z, Tr[k]);
+            if (std::isnan(z)) continue;
+            maxDev = std::max(maxDev, std::abs(z - Zr[k]));
+            sum2 += (z - Zr[k]) * (z - Zr[k]);
+            ++count;
+        }
+        // The experiment's gate lifts in a finite time, so its front lags any instantaneous release early on
+        // (about 0.2 a at T = 1 in the literature's SPH and VOF comparisons): bounds of 0.4 a (max) and 0.25 a (RMS).
+        report.add({name, fmt::format("front max |Z - Z_exp|, a/dx = {}", n), maxDev, 0, 0.4, "over the measured T <= 3"});
+        report.add({name, fmt::format("front RMS (Z - Z_exp), a/dx = {}", n), std::sqrt(sum2 / count), 0, 0.25, ""});
+        plots.push_back(fmt::format("'{}' using 1:2 with lines lw 2 title 'Sluice a/dx = {}'",
+                                    (dir / fmt::format("front_n{}.csv", n)).string(), n));
+    }
+    plotScript(dir, "front", "Dam break, square column: surge front", "T = t sqrt(g/a)", "Z = x_front / a", plots);
+}
+
+// ---- dam break 2H x H: Zhou (1999) / Buchner (2002), sensor P1 -------------------------------------------
+struct PressureFeatures {
+    double impact, firstPeak, quasiStatic, secondPeak;
+};
+
+PressureFeatures features(const std::vector<double>& T, const std::vector<double>& p) {
+    PressureFeatures f{std::nan(""), 0, 0, 0};
+    double sum = 0;
+    int n = 0;
+    for (std::size_t k = 0; k < T.size(); ++k) {
+        if (std::isnan(f.impact) && T[k] > 2 && p[k] > 0.2) f.impact = T[k];
+        if (T[k] >= 2.4 && T[k] <= 3.2) f.firstPeak = std::max(f.firstPeak, p[k]);
+        if (T[k] >= 3.3 && T[k] <= 5.0) sum += p[k], ++n;
+        if (T[k] >= 5.5 && T[k] <= 6.3) f.secondPeak = std::max(f.secondPeak, p[k]);
+    }
+    f.quasiStatic = n ? sum / n : std::nan("");
+    return f;
+}
+
+void buchner(Report& report, bool full) {
+    const std::string name = "damBreak 2H x H, P1 (Buchner)";
+    const fs::path dir = report.dir("buchnerP1");
+    const double H = 0.6, g = 9.81, rhogH = 1000 * g * H, scale = std::sqrt(H / g);
+    const int n = full ? 120 : 40;   // H/dx
+    cases::TestCase c("damBreak2D", "buchner");
+    c.set("system/particleDict", "dx", fmt::format("{}", H / n));
+    c.set("system/controlDict", "endTime", fmt::format("{}", (full ? 7.0 : 6.5) * scale));
+    c.set("system/controlDict", "writeInterval", fmt::format("{}", 7.0 * scale));
+    c.generate<2>();
+    if (c.run() != 0) throw std::runtime_error("the Buchner run failed:\n" + c.log());
+    std::vector<double> T, p;
+    std::ofstream csv(dir / "P1.csv");
+    fmt::print(csv, "# P1 at (5.366H, 0.2H): Shepard kernel average over the fluid within 2h (h = 1.3 dx), sampled "
+                    "at 1 kHz; H/dx = {}\nT,p_over_rhogH\n", n);
+    for (const auto& r : readCsv(c.dir() / "postProcessing/P1/0/probes.csv")) {
+        if (std::isnan(r[1])) continue;
+        T.push_back(r[0] / scale), p.push_back(r[1] / rhogH);
+        fmt::print(csv, "{:.6g},{:.6g}\n", T.back(), p.back());
+    }
+    const PressureFeatures sim = features(T, p);
+    const fs::path refFile = referenceDir / "buchner2002_zhou1999_dambreak_wall_pressure.csv";
+    for (const std::string series : {"pysph_P1", "trixi_P1"}) {
+        std::vector<double> Tr, pr;
+        for (const auto& r : readCsv(refFile, series)) Tr.push_back(r[0]), pr.push_back(r[1]);
+        const PressureFeatures ref = features(Tr, pr);
+        const std::string against = " vs " + series;
+        // Bounds: the digitisations differ by 0.02-0.05; SPH impact peaks depend on the sensor's averaging.
+        report.add({name, "first-impact time T" + against, sim.impact, ref.impact, 0.15, "first T > 2 with p > 0.2 rho g H"});
+        report.add({name, "first peak p/(rho g H), T 2.4-3.2" + against, sim.firstPeak, ref.firstPeak, 0.35 * ref.firstPeak, ""});
+        report.add({name, "quasi-static mean, T 3.3-5" + against, sim.quasiStatic, ref.quasiStatic, 0.15 * ref.quasiStatic, ""});
+        if (full)
+            report.add({name, "second peak, T 5.5-6.3" + against, sim.secondPeak, ref.secondPeak, 0.5 * ref.secondPeak, ""});
+    }
+    plotScript(dir, "P1", fmt::format("Dam break 2H x H: pressure at P1, H/dx = {}", n), "T = t sqrt(g/H)",
+               "p / (rho g H)",
+               {fmt::format("'< grep ^pysph_P1 {}' using 2:3 with points pt 7 title 'Buchner 2002 (PySPH digitisation)'", refFile.string()),
+                fmt::format("'< grep ^trixi_P1 {}' using 2:3 with points pt 6 title 'Buchner 2002 (TrixiParticles digitisation)'", refFile.string()),
+                fmt::format("'{}' using 1:2 with lines title 'Sluice'", (dir / "P1.csv").string())});
+}
+
+// ---- hydrostatic tank ---------------------------------------------------------------------------------------
+void hydrostatic(Report& report, bool full) {
+    const std::string name = "hydrostatic tank";
+    const fs::path dir = report.dir("hydrostatic");
+    const double H = 0.9, g = 1.0;
+    cases::TestCase c("hydrostaticTank2D", "hydrostaticValidation");
+    c.set("system/controlDict", "endTime", full ? "20" : "10");
+    std::ifstream in(c.dir() / "system/controlDict");
+    std::string text((std::istreambuf_iterator<char>(in)), {});
+    std::string points;
+    for (int k = 1; k <= 17; ++k) points += fmt::format("{}[1, {}]", k > 1 ? ", " : "", 0.05 * k);
+    text += fmt::format("functions:\n  profile: {{ type: probes, points: [{}], interval: 1 }}\n", points);
+    c.write("system/controlDict", text);
+    c.generate<2>();
+    if (c.run() != 0) throw std::runtime_error("the hydrostatic run failed:\n" + c.log());
+    const auto rows = readCsv(c.dir() / "postProcessing/profile/0/probes.csv");
+    const auto& last = rows.back();
+    std::ofstream csv(dir / "profile.csv");
+    fmt::print(csv, "# pressure along x = 1 at t = {}: probes (Shepard kernel average within 2h)\ny_over_H,p_over_rhogH,exact\n", last[0]);
+    double worst = 0;
+    for (int k = 0; k < 17; ++k) {
+        const double y = 0.05 * (k + 1), pSim = last[1 + 3 * k] / (1000 * g * H), exact = 1 - y / H;
+        fmt::print(csv, "{:.4g},{:.6g},{:.6g}\n", y / H, pSim, exact);
+        if (y < H - 0.1) worst = std::max(worst, std::abs(pSim - exact));   // a kernel below the surface
+    }
+    double umax = 0;
+    const auto state = c.latest<2>();
+    for (std::size_t i = 0; i < state.particles.nFluid; ++i) umax = std::max(umax, state.particles.vel[i].norm());
+    report.add({name, "max |p - rho g (H - y)| / (rho g H), y < H - 0.1", worst, 0, 0.02, fmt::format("t = {}", last[0])});
+    report.add({name, "residual max |u| / sqrt(g H)", umax / std::sqrt(g * H), 0, 0.02, fmt::format("t = {}", last[0])});
+    plotScript(dir, "profile", "Hydrostatic tank: pressure along x = 1", "y / H", "p / (rho g H)",
+               {fmt::format("'{}' using 1:3 with lines title 'exact'", (dir / "profile.csv").string()),
+                fmt::format("'{}' using 1:2 with points pt 7 title 'Sluice'", (dir / "profile.csv").string())});
+}
+
+// ---- Taylor-Green, Re = 100 ------------------------------------------------------------------------------------
+void taylorGreen(Report& report, bool full) {
+    const std::string name = "Taylor-Green Re 100";
+    const fs::path dir = report.dir("taylorGreen");
+    const double exact = -8 * std::numbers::pi * std::numbers::pi / 100;
+    const std::vector<int> resolutions = full ? std::vector<int>{25, 50, 100} : std::vector<int>{25, 50};
+    const std::map<std::string, std::string> schemes = {
+        {"riemann, limiter", "{ scheme: riemann, limiter: lowDissipation, eta: 3 }"},
+        {"riemann, no limiter", "{ scheme: riemann, limiter: none }"},
+        {"weighted, alpha 0.02", "{ scheme: weighted, alpha: 0.02 }"}};
+    std::ofstream csv(dir / "decay.csv");
+    fmt::print(csv, "# fitted decay rate b of ln max|u| over 0.5 <= t <= 2 against -8 pi^2/Re\nscheme,n,b,error\n");
+    for (const auto& [label, interaction] : schemes) {
+        std::vector<double> errors;
+        for (const int n : resolutions) {
+            cases::TestCase c("taylorGreen2D", fmt::format("tg{}", n));
+            c.set("system/particleDict", "dx", fmt::format("{}", 1.0 / n));
+            c.set("system/sphSchemes", "interaction", interaction);
+            c.set("system/controlDict", "endTime", "2");
+            c.generate<2>();
+            if (c.run() != 0) throw std::runtime_error("the Taylor-Green run failed:\n" + c.log());
+            double st = 0, sl = 0, stt = 0, stl = 0;
+            int k = 0;
+            for (const auto& [t, time] : c.times()) {
+                if (t < 0.5 - 1e-9) continue;
+                const auto s = c.read<2>(time);
+                double umax = 0;
+                for (std::size_t i = 0; i < s.particles.nFluid; ++i) umax = std::max(umax, s.particles.vel[i].norm());
+                st += t, sl += std::log(umax), stt += t * t, stl += t * std::log(umax), ++k;
+            }
+            const double slope = (k * stl - st * sl) / (k * stt - st * st), error = std::abs(slope / exact - 1);
+            errors.push_back(error);
+            fmt::print(csv, "{},{},{:.6g},{:.6g}\n", label, n, slope, error);
+            // The bound (5 %) is the physics test's, for the tutorial's scheme at 50 across.
+            const bool bounded = label == "riemann, limiter" && n >= 50;
+            report.add({name, fmt::format("decay-rate error, {}, L/dx = {}", label, n), error, 0,
+                        bounded ? 0.05 : reportedOnly, ""});
+        }
+        const double order = std::log(errors[errors.size() - 2] / errors.back()) / std::log(2.0);
+        report.add({name, fmt::format("convergence order, {}", label), order, 0, reportedOnly,
+                    fmt::format("log2 of the error ratio, L/dx = {} to {}", resolutions[resolutions.size() - 2], resolutions.back())});
+    }
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+    const std::vector<std::pair<std::string, void (*)(Report&, bool)>> validations = {
+        {"martinMoyce", martinMoyce}, {"buchnerP1", buchner}, {"hydrostatic", hydrostatic}, {"taylorGreen", taylorGreen}};
+    bool full = false;
+    fs::path out = "validation";
+    std::string only;
+    for (int k = 1; k < argc; ++k) {
+        if (std::strcmp(argv[k], "-full") == 0) full = true;
+        else if (std::strcmp(argv[k], "-out") == 0 && k + 1 < argc) out = argv[++k];
+        else if (std::strcmp(argv[k], "-cases") == 0 && k + 1 < argc) only = std::string(",") + argv[++k] + ",";
+        else {
+            fmt::print(stderr, "usage: validationCases [-full] [-out DIR] [-cases martinMoyce,buchnerP1,hydrostatic,"
+                               "taylorGreen]\n");
+            return 2;
+        }
+    }
+    try {
+        Report report(out);
+        fmt::print("{:<34} {:<48} {:>10} {:>10} {:>9}  {}\n", "validation", "metric", "Sluice", "reference", "bound", "result");
+        for (const auto& [name, validate] : validations)
+            if (only.empty() || only.find("," + name + ",") != std::string::npos) validate(report, full);
+        return report.write(full) ? 0 : 1;
+    } catch (const std::exception& e) {
+        fmt::print(stderr, "error: {}\n", e.what());
+        return 1;
+    }
+}
