@@ -3,6 +3,7 @@
 // this run's own; bytes_per_particle is the peak above the process's size before any particle was made, over
 // all particles (fluid and wall). benchmarks/runThroughput runs the sizes and thread counts of the README.
 #include "ParticleGenerator.hpp"
+#include "app/RunCase.hpp"
 #include "case/Arguments.hpp"
 #include "core/Simulation.hpp"
 
@@ -33,14 +34,14 @@ int main(int argc, char** argv) {
                    {{"particles", "N", "fluid particles (default 80000)"},
                     {"threads", "T", "threads (default 2)"},
                     {"steps", "S", "acoustic steps to time (default 400)"},
-                    {"keepLastGood", "0|1", "copy the state before each advection step, as sluice does for its "
-                                            "stability monitors (default 1)"},
+                    {"noLastGood", "", "leave out the copy of the state that sluice keeps every lastGoodEvery "
+                                       "advection steps for its stability monitors"},
                     {"tutorial", "DIR", "the damBreak2D case to size (default tutorials/damBreak2D)"}});
     try {
         if (!args.parse(argc, argv)) return 0;
         const int target = args.getInt("particles", 80000), threads = args.getInt("threads", 2);
         const long steps = args.getInt("steps", 400);
-        const bool keepLastGood = args.getInt("keepLastGood", 1) != 0;
+        const bool keepLastGood = !args.has("noLastGood");
         const fs::path tutorial = args.get("tutorial", "tutorials/damBreak2D");
         tbb::global_control limit(tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(threads));
 
@@ -84,7 +85,7 @@ int main(int argc, char** argv) {
         Particles<2> lastGood;
         const auto start = std::chrono::steady_clock::now();
         while (sim.statistics().acousticSteps < steps && sim.statistics().finite) {
-            if (keepLastGood) lastGood = sim.particles();
+            if (keepLastGood && sim.step() % lastGoodEvery == 0) lastGood = sim.particles();
             sim.advance(1e9);
         }
         const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -209,8 +209,8 @@ template <int D> int run(const fs::path& caseDir, const ControlDict& control, co
     auto write = [&] {
         writeState({{sim.time(), sim.step(), sim.lastAdvectionStep(), setup.dx}, sim.particles(), sim.grid()});
     };
-    // The state before each step: when a step goes bad, the run ends by writing it, the last good time.
-    TimeState<D> lastGood{{}, {}, sim.grid()};
+    // A recent state that passed the checks: when a step goes bad, the run ends by writing it, the last good time.
+    TimeState<D> lastGood{{sim.time(), sim.step(), sim.lastAdvectionStep(), setup.dx}, {}, sim.grid()};
 
     using clock = std::chrono::steady_clock;
     const auto wallStart = clock::now();
@@ -218,8 +218,10 @@ template <int D> int run(const fs::path& caseDir, const ControlDict& control, co
     const double t0 = sim.time();
     const long acoustic0 = sim.statistics().acousticSteps;
     while (!runTime.finished(sim.time())) {
-        lastGood.info = {sim.time(), sim.step(), sim.lastAdvectionStep(), setup.dx};
-        lastGood.particles = sim.particles();
+        if (sim.step() % lastGoodEvery == 0) {
+            lastGood.info = {sim.time(), sim.step(), sim.lastAdvectionStep(), setup.dx};
+            lastGood.particles = sim.particles();
+        }
         sim.advance(runTime.nextStop());
         if (const std::string failure = failedCheck(sim, runTime.control()); !failure.empty()) {
             fmt::print(log, "error: at time {} (step {}) {}\n", sim.time(), sim.step(), failure);

@@ -1,11 +1,13 @@
 // The solver's stability monitors: a run whose density error passes controlDict's maxDensityError, or whose
 // particles leave the domain, stops with the check and the particle named, after writing the last good time
-// (the state before the failing step, which passes the checks); a NaN is found and its particle named.
+// (a state kept at most lastGoodEvery steps before the failing one, which passes the checks); a NaN is found
+// and its particle named.
 #include "TestCase.hpp"
 #include "core/Simulation.hpp"
 
 #include <cmath>
 #include <limits>
+#include <regex>
 
 using namespace sluice;
 
@@ -28,7 +30,13 @@ TEST(StabilityMonitors, DensityErrorPastTheLimitStopsOnTheLastGoodTime) {
     double error = 0;
     for (std::size_t i = 0; i < last.particles.nFluid; ++i) error = std::max(error, std::abs(last.particles.rho[i] / 1000 - 1));
     EXPECT_LE(error, 0.01);
-    EXPECT_GT(error, 0.005);
+    // It is the state kept last, at most lastGoodEvery advection steps before the failing one.
+    std::smatch failed;
+    const std::string log = c.log();
+    ASSERT_TRUE(std::regex_search(log, failed, std::regex("\\(step ([0-9]+)\\) the density error")));
+    const long failedStep = std::stol(failed[1]);
+    EXPECT_LT(last.info.step, failedStep);
+    EXPECT_GE(last.info.step, failedStep - lastGoodEvery);
 }
 
 TEST(StabilityMonitors, ParticlesLeavingTheDomainStopTheRun) {

@@ -81,13 +81,18 @@ public:
         return out_ / validation;
     }
     bool write(bool full) const {
+        auto cell = [](const std::string& text) {   // a '|' in a metric's name would end the table cell
+            std::string out;
+            for (const char c : text) out += c == '|' ? std::string("\\|") : std::string(1, c);
+            return out;
+        };
         std::ofstream md(out_ / "validation.md");
         fmt::print(md, "| validation | metric | Sluice | reference | bound | result | note |\n|---|---|---|---|---|---|---|\n");
         bool all = true;
         for (const auto& m : metrics_) {
-            fmt::print(md, "| {} | {} | {:.4g} | {:.4g} | {} | {} | {} |\n", m.validation, m.name, m.value,
+            fmt::print(md, "| {} | {} | {:.4g} | {:.4g} | {} | {} | {} |\n", m.validation, cell(m.name), m.value,
                        m.reference, m.bounded() ? fmt::format("± {:.3g}", m.bound) : "", m.pass() ? m.result() : "**FAIL**",
-                       m.note);
+                       cell(m.note));
             all = all && m.pass();
         }
         fmt::print(md, "\n({} run)\n", full ? "full" : "short");
@@ -98,6 +103,17 @@ private:
     fs::path out_;
     std::vector<Metric> metrics_;
 };
+
+// Runs a case; a run that stops early (a stability monitor, a case error) is a failed metric of its own, with the
+// solver's reason, and the validation goes on with the next run.
+bool ran(Report& report, cases::TestCase& c, const std::string& validation, const std::string& run) {
+    if (c.run() == 0) return true;
+    const std::string log = c.log();
+    const auto at = log.find("error: ");
+    const std::string reason = at == std::string::npos ? "see the log" : log.substr(at + 7, log.find('\n', at) - at - 7);
+    report.add({validation, run + ": the run stopped", 1, 0, 0, reason});
+    return false;
+}
 
 // A gnuplot script drawing simulated series against reference points, to <dir>/<name>.png.
 void plotScript(const fs::path& dir, const std::string& name, const std::string& title, const std::string& xlabel,
@@ -134,7 +150,7 @@ void martinMoyce(Report& report, bool full) {
         text += fmt::format("functions:\n  front: {{ type: surgeFront, axis: x, interval: {} }}\n", 0.02 * scale);
         c.write("system/controlDict", text);
         c.generate<2>();
-        if (c.run() != 0) throw std::runtime_error("the Martin & Moyce run failed:\n" + c.log());
+        if (!ran(report, c, name, fmt::format("a/dx = {}", n))) continue;
         const auto rows = readCsv(c.dir() / "postProcessing/front/0/surgeFront.csv");
         std::ofstream csv(dir / fmt::format("front_n{}.csv", n));
         fmt::print(csv, "# surge front Z = x/a against T = t sqrt(g/a), a = {} m, a/dx = {}\nT,Z\n", a, n);
@@ -191,7 +207,7 @@ void buchner(Report& report, bool full) {
     c.set("system/controlDict", "endTime", fmt::format("{}", (full ? 7.0 : 6.5) * scale));
     c.set("system/controlDict", "writeInterval", fmt::format("{}", 7.0 * scale));
     c.generate<2>();
-    if (c.run() != 0) throw std::runtime_error("the Buchner run failed:\n" + c.log());
+    if (!ran(report, c, name, fmt::format("H/dx = {}", n))) return;
     std::vector<double> T, p;
     std::ofstream csv(dir / "P1.csv");
     fmt::print(csv, "# P1 at (5.366H, 0.2H): Shepard kernel average over the fluid within 2h (h = 1.3 dx), sampled "
@@ -236,7 +252,7 @@ void hydrostatic(Report& report, bool full) {
     text += fmt::format("functions:\n  profile: {{ type: probes, points: [{}], interval: 1 }}\n", points);
     c.write("system/controlDict", text);
     c.generate<2>();
-    if (c.run() != 0) throw std::runtime_error("the hydrostatic run failed:\n" + c.log());
+    if (!ran(report, c, name, "still tank")) return;
     const auto rows = readCsv(c.dir() / "postProcessing/profile/0/probes.csv");
     const auto& last = rows.back();
     std::ofstream csv(dir / "profile.csv");
@@ -277,7 +293,10 @@ void taylorGreen(Report& report, bool full) {
             c.set("system/sphSchemes", "interaction", interaction);
             c.set("system/controlDict", "endTime", "2");
             c.generate<2>();
-            if (c.run() != 0) throw std::runtime_error("the Taylor-Green run failed:\n" + c.log());
+            if (!ran(report, c, name, fmt::format("{}, L/dx = {}", label, n))) {
+                errors.push_back(std::nan(""));
+                continue;
+            }
             double st = 0, sl = 0, stt = 0, stl = 0;
             int k = 0;
             for (const auto& [t, time] : c.times()) {
