@@ -59,5 +59,5 @@ target_compile_definitions(stabilityCases PRIVATE SLUICE_SOURCE_DIR="${PROJECT_S
 add_executable(validationCases validation/validationCases.cpp)
 target_link_libraries(validationCases PRIVATE sluice sluiceParticleGenerator GTest::gtest)
 target_compile_definitions(validationCases PRIVATE SLUICE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-add_test(NAME validation COMMAND validationCases -cases martinMoyce,taylorGreen -out ${CMAKE_BINARY_DIR}/validation-short)
+add_test(NAME validation COMMAND validationCases -cases martinMoyce,poiseuille,taylorGreen -out ${CMAKE_BINARY_DIR}/validation-short)
 set_tests_properties(validation PROPERTIES LABELS validation TIMEOUT 1200)

@@ -7,6 +7,7 @@
 //   - dam break, square column (Martin & Moyce 1952, n^2 = 1): surge front Z(T) at three resolutions;
 //   - dam break 2H x H (Zhou 1999 / Buchner 2002): P1 first-impact time, first peak, quasi-static level, second peak;
 //   - hydrostatic tank: pressure profile against rho g (H - y), residual velocity after settling;
+//   - start-up Poiseuille flow (Morris 1997): velocity profiles against the series solution;
 //   - Taylor-Green, Re = 100: decay rate against -8 pi^2 / Re at three resolutions and three schemes, and its order.
 #include "../physics/TestCase.hpp"
 
@@ -320,11 +321,75 @@ void taylorGreen(Report& report, bool full) {
     }
 }
 
+// ---- start-up plane Poiseuille flow: Morris, Fox & Zhu (1997) -------------------------------------------------
+// Plates at y = 0 and y = L (no-slip walls), periodic along x, driven from rest by the body force F (entered as
+// gravity). The profile u(y, t), averaged over each lattice row, against the series solution at the times of
+// the reference file.
+void poiseuille(Report& report, bool full) {
+    const std::string name = "Poiseuille start-up (Morris 1997)";
+    const fs::path dir = report.dir("poiseuille");
+    const double L = 1e-3, nu = 1e-6, F = 2e-4, pi = std::numbers::pi;
+    const int n = full ? 40 : 20;
+    const double dx = L / n, width = 8 * dx, end = full ? 1.0 : 0.225;
+    cases::TestCase c("hydrostaticTank2D", "poiseuille");
+    c.write("constant/physicalProperties",
+            fmt::format("dimension: 2\ngravity: [{}, 0]\nfluids:\n  water: {{ rho0: 1000, nu: {}, Umax: {}, eos: {{ type: linear }} }}\n"
+                        "walls:\n  plates: {{ noSlip: true }}\nperiodic: [x]\ndomain: {{ min: [0, {}], max: [{}, {}] }}\n",
+                        F, nu, F * L * L / (8 * nu), -4 * dx, width, L + 4 * dx));
+    c.write("system/particleDict",
+            fmt::format("dx: {}\nregions:\n  - {{ type: tank, wall: plates, min: [0, 0], max: [{}, {}], layers: 3, open: [xmin, xmax] }}\n"
+                        "  - {{ type: box, fluid: water, min: [0, 0], max: [{}, {}] }}\n", dx, width, L, width, L));
+    c.write("system/sphSchemes", "interaction: { scheme: riemann, limiter: lowDissipation, eta: 3 }\n"
+                                 "kernel: { type: wendlandC2, hOverDx: 1.3 }\n");
+    c.set("system/controlDict", "endTime", fmt::format("{}", end));
+    c.set("system/controlDict", "writeInterval", "0.0225");
+    c.generate<2>();
+    if (!ran(report, c, name, fmt::format("L/dx = {}", n))) return;
+    auto exact = [&](double y, double t) {
+        double u = F / (2 * nu) * y * (L - y);
+        for (int k = 0; k < 200; ++k) {
+            const double m = 2 * k + 1;
+            u -= 4 * F * L * L / (nu * pi * pi * pi * m * m * m) * std::sin(m * pi * y / L) * std::exp(-m * m * pi * pi * nu * t / (L * L));
+        }
+        return u;
+    };
+    std::ofstream csv(dir / "profiles.csv");
+    fmt::print(csv, "# u(y, t) of start-up Poiseuille flow, L/dx = {}: lattice-row averages against the series\n"
+                    "t,y_over_L,u,u_exact\n", n);
+    for (const double t : {0.0225, 0.045, 0.1125, 0.225, 1.0}) {
+        if (t > end + 1e-9) continue;
+        const auto s = c.read<2>(timeName(t, 6));
+        std::map<long, std::pair<double, int>> rows;
+        for (std::size_t i = 0; i < s.particles.nFluid; ++i) {
+            auto& row = rows[std::lround(s.particles.pos[i].y() / dx - 0.5)];
+            row.first += s.particles.vel[i].x(), row.second += 1;
+        }
+        double e2 = 0, r2 = 0;
+        for (const auto& [k, row] : rows) {
+            const double y = (k + 0.5) * dx, u = row.first / row.second, ue = exact(y, s.info.time);
+            e2 += (u - ue) * (u - ue), r2 += ue * ue;
+            fmt::print(csv, "{},{:.6g},{:.6g},{:.6g}\n", t, y / L, u, ue);
+        }
+        fmt::print(csv, "\n\n");   // one gnuplot data block per time
+        // At most 1.0 % measured at L/dx = 20 and 0.8 % at 40: the bound is twice the coarse run's error.
+        report.add({name, fmt::format("L2 profile error, t = {} s, L/dx = {}", t, n), std::sqrt(e2 / r2), 0, 0.02, ""});
+    }
+    std::vector<std::string> plots;
+    const char* times[] = {"0.0225", "0.045", "0.1125", "0.225", "1"};
+    for (int b = 0; b < (full ? 5 : 4); ++b) {
+        plots.push_back(fmt::format("'{}' index {} using 3:2 with points pt 7 notitle", (dir / "profiles.csv").string(), b));
+        plots.push_back(fmt::format("'{}' index {} using 4:2 with lines title 'series, t = {} s'", (dir / "profiles.csv").string(),
+                                    b, times[b]));
+    }
+    plotScript(dir, "profiles", fmt::format("Start-up Poiseuille flow, L/dx = {}", n), "u (m/s)", "y / L", plots);
+}
+
 } // namespace
 
 int main(int argc, char** argv) {
     const std::vector<std::pair<std::string, void (*)(Report&, bool)>> validations = {
-        {"martinMoyce", martinMoyce}, {"buchnerP1", buchner}, {"hydrostatic", hydrostatic}, {"taylorGreen", taylorGreen}};
+        {"martinMoyce", martinMoyce}, {"buchnerP1", buchner}, {"hydrostatic", hydrostatic}, {"poiseuille", poiseuille},
+        {"taylorGreen", taylorGreen}};
     bool full = false;
     fs::path out = "validation";
     std::string only;
@@ -334,7 +399,7 @@ int main(int argc, char** argv) {
         else if (std::strcmp(argv[k], "-cases") == 0 && k + 1 < argc) only = std::string(",") + argv[++k] + ",";
         else {
             fmt::print(stderr, "usage: validationCases [-full] [-out DIR] [-cases martinMoyce,buchnerP1,hydrostatic,"
-                               "taylorGreen]\n");
+                               "poiseuille,taylorGreen]\n");
             return 2;
         }
     }
