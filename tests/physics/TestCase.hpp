@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <regex>
@@ -69,6 +70,23 @@ public:
     template <int D> TimeState<D> read(const std::string& time) const { return readTimeDirectory<D>(dir_ / time); }
     template <int D> TimeState<D> latest() const { return read<D>(listTimes(dir_).back().second); }
     std::vector<std::pair<double, std::string>> times() const { return listTimes(dir_); }
+
+    // The least-squares slope of ln max|u| against t over the written times t >= from (a 2-D case), and the
+    // number of times it fits: the decay rate of a vortex.
+    std::pair<double, int> decayRate(double from) const {
+        double st = 0, sl = 0, stt = 0, stl = 0;
+        int n = 0;
+        for (const auto& [t, name] : times()) {
+            if (t < from - 1e-9) continue;
+            const auto state = read<2>(name);
+            double umax = 0;
+            for (std::size_t i = 0; i < state.particles.nFluid; ++i) umax = std::max(umax, state.particles.vel[i].norm());
+            const double l = std::log(umax);
+            st += t, sl += l, stt += t * t, stl += t * l;
+            ++n;
+        }
+        return {(n * stl - st * sl) / (n * stt - st * st), n};
+    }
 
 private:
     std::filesystem::path dir_;

@@ -15,20 +15,8 @@ TEST(TaylorGreen, VelocityDecayRateMatchesViscousDecay) {
     c.generate<2>();
     ASSERT_EQ(c.run(), 0) << c.log();
 
-    // Least-squares slope of ln max|u| against t over the written times t >= 0.5.
-    double st = 0, sl = 0, stt = 0, stl = 0;
-    int n = 0;
-    for (const auto& [t, name] : c.times()) {
-        if (t < 0.5 - 1e-9) continue;
-        const auto state = c.read<2>(name);
-        double umax = 0;
-        for (std::size_t i = 0; i < state.particles.nFluid; ++i) umax = std::max(umax, state.particles.vel[i].norm());
-        const double l = std::log(umax);
-        st += t, sl += l, stt += t * t, stl += t * l;
-        ++n;
-    }
+    const auto [slope, n] = c.decayRate(0.5);
     ASSERT_GE(n, 15);
-    const double slope = (n * stl - st * sl) / (n * stt - st * st);
     const double exact = -8 * std::numbers::pi * std::numbers::pi / 100;
     EXPECT_NEAR(slope / exact, 1.0, 0.05) << "fitted decay rate " << slope << ", exact " << exact;
 }

@@ -30,7 +30,6 @@ struct Bounds {
 struct StabilityCase {
     std::string name;
     std::string tutorial;
-    int dimension;
     std::function<void(cases::TestCase&)> edit;     // applied before generating the particles
     std::function<void(cases::TestCase&)> perturb;  // applied to 0/ after generating (may be empty)
     double shortEnd, fullEnd;                       // s
@@ -115,14 +114,14 @@ std::vector<StabilityCase> stabilityCases() {
     const Vec<2> tankLo(0, 0), tankHi(3.22, 1.8);
     std::vector<StabilityCase> list;
     // Impact on the far wall (T 2.5), the overturning jet and its re-entry (T 5-6), sloshing back (T 8-20).
-    list.push_back({"damBreak H/30 to T 20", "damBreak2D", 2, damBreak(0.02), {}, 6 * T, 20 * T, tankLo, tankHi, {0.08, 1e-3}});
-    list.push_back({"damBreak H/10 to T 20", "damBreak2D", 2, damBreak(0.06), {}, 6 * T, 20 * T, tankLo, tankHi, {0.08, 1e-3}});
-    list.push_back({"damBreak H/60 to T 20", "damBreak2D", 2, damBreak(0.01), {}, 3 * T, 20 * T, tankLo, tankHi, {0.08, 1e-3}});
+    list.push_back({"damBreak H/30 to T 20", "damBreak2D", damBreak(0.02), {}, 6 * T, 20 * T, tankLo, tankHi, {0.08, 1e-3}});
+    list.push_back({"damBreak H/10 to T 20", "damBreak2D", damBreak(0.06), {}, 6 * T, 20 * T, tankLo, tankHi, {0.08, 1e-3}});
+    list.push_back({"damBreak H/60 to T 20", "damBreak2D", damBreak(0.01), {}, 3 * T, 20 * T, tankLo, tankHi, {0.08, 1e-3}});
     // Still water, H = 0.9 m, g = 1: T = sqrt(H/g) = 0.95 s.
-    list.push_back({"still water to T 100", "hydrostaticTank2D", 2, [](cases::TestCase&) {}, {}, 20 * 0.9487, 100 * 0.9487,
+    list.push_back({"still water to T 100", "hydrostaticTank2D", [](cases::TestCase&) {}, {}, 20 * 0.9487, 100 * 0.9487,
                     Vec<2>(0, 0), Vec<2>(2, 1.2), {0.02, 1e-4}});
     // The same tank closed and brim-full, every particle moved randomly by up to 0.2 dx.
-    list.push_back({"perturbed lattice 0.2 dx", "hydrostaticTank2D", 2,
+    list.push_back({"perturbed lattice 0.2 dx", "hydrostaticTank2D",
                     [](cases::TestCase& c) {
                         c.write("system/particleDict",
                                 "dx: 0.03\nregions:\n  - { type: tank, wall: tank, min: [0, 0], max: [2, 0.9], layers: 3 }\n"
@@ -142,7 +141,7 @@ std::vector<StabilityCase> stabilityCases() {
                     },
                     10 * 0.9487, 100 * 0.9487, Vec<2>(0, 0), Vec<2>(2, 0.9), {0.02, 1e-4}});
     // Taylor-Green at Re = 1000 (nu = 1e-3), periodic: the container is the periodic box.
-    list.push_back({"Taylor-Green Re 1000 to t 5", "taylorGreen2D", 2,
+    list.push_back({"Taylor-Green Re 1000 to t 5", "taylorGreen2D",
                     [](cases::TestCase& c) {
                         c.write("constant/physicalProperties",
                                 "dimension: 2\nfluids:\n  fluid: { rho0: 1, nu: 0.001, eos: { type: linear, c0: 10 } }\n"
@@ -151,7 +150,7 @@ std::vector<StabilityCase> stabilityCases() {
                     {}, 1.0, 5.0, Vec<2>(-0.02, -0.02), Vec<2>(1.02, 1.02), {0.02, 1e-3}});   // positions wrap once a step: dx of slack
     // A block 0.4 x 0.1 m at 10 m/s into the wall at x = 1, c0 = 33.3 m/s: impact at 0.3 c0, no gravity. The
     // water-hammer density rise is U / c0 = 0.3.
-    list.push_back({"jet at 0.3 c0 on a wall", "hydrostaticTank2D", 2,
+    list.push_back({"jet at 0.3 c0 on a wall", "hydrostaticTank2D",
                     [](cases::TestCase& c) {
                         c.write("constant/physicalProperties",
                                 "dimension: 2\ngravity: [0, 0]\nfluids:\n  water: { rho0: 1000, nu: 0, eos: { type: linear, "

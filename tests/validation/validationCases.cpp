@@ -298,16 +298,7 @@ void taylorGreen(Report& report, bool full) {
                 errors.push_back(std::nan(""));
                 continue;
             }
-            double st = 0, sl = 0, stt = 0, stl = 0;
-            int k = 0;
-            for (const auto& [t, time] : c.times()) {
-                if (t < 0.5 - 1e-9) continue;
-                const auto s = c.read<2>(time);
-                double umax = 0;
-                for (std::size_t i = 0; i < s.particles.nFluid; ++i) umax = std::max(umax, s.particles.vel[i].norm());
-                st += t, sl += std::log(umax), stt += t * t, stl += t * std::log(umax), ++k;
-            }
-            const double slope = (k * stl - st * sl) / (k * stt - st * st), error = std::abs(slope / exact - 1);
+            const double slope = c.decayRate(0.5).first, error = std::abs(slope / exact - 1);
             errors.push_back(error);
             fmt::print(csv, "{},{},{:.6g},{:.6g}\n", label, n, slope, error);
             // The bound (5 %) is the physics test's, for the tutorial's scheme at 50 across.

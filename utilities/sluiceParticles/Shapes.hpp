@@ -21,9 +21,6 @@ template <int D> struct Shape {
     std::function<double(const Vec<D>&)> distance;   // signed; safe to call from several threads
 };
 
-// The shape types a region may take besides `tank`.
-inline constexpr std::initializer_list<const char*> shapeTypes = {"box", "sphere", "cylinder", "polygon", "stl"};
-
 // The keys each shape type reads, for the region's allowOnly.
 std::vector<std::string> shapeKeys(const std::string& type);
 

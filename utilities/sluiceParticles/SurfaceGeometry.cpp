@@ -44,7 +44,8 @@ public:
     std::string message;
 };
 
-std::string firstLine(std::string text) {
+// VTK puts the message on the last line, after the file and line of its source.
+std::string lastLine(std::string text) {
     while (!text.empty() && (text.back() == '\n' || text.back() == ' ')) text.pop_back();
     const auto cut = text.rfind('\n');
     return cut == std::string::npos ? text : text.substr(cut + 1);
@@ -90,7 +91,7 @@ vtkSmartPointer<vtkPolyData> readStl(const fs::path& file) {
     reader->Update();
     vtkObject::SetGlobalWarningDisplay(display);
     if (!errors->message.empty())
-        throw std::runtime_error(fmt::format("cannot read the STL file: {}", firstLine(errors->message)));
+        throw std::runtime_error(fmt::format("cannot read the STL file: {}", lastLine(errors->message)));
     vtkSmartPointer<vtkPolyData> poly = reader->GetOutput();
     if (poly->GetNumberOfPolys() == 0)
         throw std::runtime_error("the STL file holds no triangle");
