@@ -61,3 +61,11 @@ target_link_libraries(validationCases PRIVATE sluice sluiceParticleGenerator GTe
 target_compile_definitions(validationCases PRIVATE SLUICE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_test(NAME validation COMMAND validationCases -cases martinMoyce,poiseuille,taylorGreen -out ${CMAKE_BINARY_DIR}/validation-short)
 set_tests_properties(validation PROPERTIES LABELS validation TIMEOUT 1200)
+
+# What accuracy costs in time: tests/accuracy/runAccuracyCost runs the full study into docs/accuracy-cost; CI
+# runs its smoke version (two resolutions of two settings, every case) through the same script.
+add_executable(accuracyCost accuracy/accuracyCost.cpp)
+target_link_libraries(accuracyCost PRIVATE sluice sluiceParticleGenerator GTest::gtest)
+target_compile_definitions(accuracyCost PRIVATE SLUICE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_test(NAME accuracyCost COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/accuracy/runAccuracyCost -smoke ${CMAKE_BINARY_DIR}/accuracy-smoke)
+set_tests_properties(accuracyCost PROPERTIES LABELS accuracy TIMEOUT 900 ENVIRONMENT SLUICE_BUILD=${CMAKE_BINARY_DIR})

@@ -93,34 +93,52 @@ SphSchemes SphSchemes::read(const fs::path& caseDir) {
     return parse(Dict::read(caseDir / "system/sphSchemes", "system/sphSchemes"));
 }
 
-SphSchemes SphSchemes::parse(const Dict& d) {
-    d.allowOnly({"interaction", "kernel", "densityFilter", "freeSurfaceReinitialisation", "densitySummation", "transportVelocity", "divergenceCorrection", "timeStepping",
-                 "pairGeometry", "sortEvery"});
+// The presets, chosen from the Pareto fronts of the accuracy-cost study (docs/accuracy-cost, where each is also
+// measured): Riemann with the low-dissipation limiter and the INSTANT filter every 20 steps in all three, since
+// the plain solver, WEIGHTED (unstable in the still tank from H/dx = 60) and INCREMENTAL (its 1 % density bias)
+// lie off every front. The cubic spline lowers the Taylor-Green and Poiseuille errors for a few percent more
+// time; single-criterion stepping halves the Taylor-Green and still-tank errors for twice the time. A key the
+// case names overrides its preset.
+SphSchemes SphSchemes::fromPreset(const std::string& name) {
     SphSchemes s;
-    const Dict in = d.sub("interaction");
-    s.scheme = in.choice("scheme", {"riemann", "weighted"}) == "riemann" ? SchemeType::riemann : SchemeType::weighted;
+    s.preset = name;
+    s.filter = FilterType::instant;
+    s.filterEvery = 20;
+    if (name == "balanced" || name == "accurate") s.kernel = KernelType::cubicSpline;
+    if (name == "accurate") s.dualCriteria = false;
+    return s;
+}
+
+SphSchemes SphSchemes::parse(const Dict& d) {
+    d.allowOnly({"preset", "interaction", "kernel", "densityFilter", "freeSurfaceReinitialisation", "densitySummation",
+                 "transportVelocity", "divergenceCorrection", "timeStepping", "pairGeometry", "sortEvery"});
+    SphSchemes s = d.has("preset") ? fromPreset(d.choice("preset", {"fast", "balanced", "accurate"})) : SphSchemes{};
+    const Dict in = d.has("preset") ? d.subOrEmpty("interaction") : d.sub("interaction");
+    const auto schemeName = in.choiceOr("scheme", {"riemann", "weighted"}, s.scheme == SchemeType::riemann ? "riemann" : "weighted");
+    s.scheme = schemeName == "riemann" ? SchemeType::riemann : SchemeType::weighted;
     if (s.scheme == SchemeType::riemann) {
         in.allowOnly({"scheme", "limiter", "eta"});
-        s.limiter = in.choiceOr("limiter", {"lowDissipation", "none"}, "lowDissipation") == "lowDissipation";
-        s.eta = in.positiveOr("eta", 3.0);
+        s.limiter = in.choiceOr("limiter", {"lowDissipation", "none"}, s.limiter ? "lowDissipation" : "none") == "lowDissipation";
+        s.eta = in.positiveOr("eta", s.eta);
     } else {
         in.allowOnly({"scheme", "alpha"});
-        s.alpha = in.getOr<double>("alpha", 0.02);
+        s.alpha = in.getOr<double>("alpha", s.alpha);
         if (s.alpha < 0) in.fail("alpha", fmt::format("must not be negative, got {}", s.alpha));
     }
     const Dict k = d.subOrEmpty("kernel");
     k.allowOnly({"type", "hOverDx", "latticeCorrection"});
-    s.kernel = k.choiceOr("type", {"wendlandC2", "cubicSpline"}, "wendlandC2") == "wendlandC2"
+    s.kernel = k.choiceOr("type", {"wendlandC2", "cubicSpline"}, Kernel::name(s.kernel)) == "wendlandC2"
                    ? KernelType::wendlandC2 : KernelType::cubicSpline;
-    s.hOverDx = k.positiveOr("hOverDx", 1.3);
-    s.latticeCorrection = k.getOr<bool>("latticeCorrection", true);
+    s.hOverDx = k.positiveOr("hOverDx", s.hOverDx);
+    s.latticeCorrection = k.getOr<bool>("latticeCorrection", s.latticeCorrection);
 
     const Dict f = d.subOrEmpty("densityFilter");
     f.allowOnly({"type", "every"});
-    const auto filter = f.choiceOr("type", {"none", "instant", "incremental"}, "none");
+    const auto filter = f.choiceOr("type", {"none", "instant", "incremental"},
+                                   s.filter == FilterType::instant ? "instant" : s.filter == FilterType::incremental ? "incremental" : "none");
     s.filter = filter == "instant" ? FilterType::instant : filter == "incremental" ? FilterType::incremental
                                                                                    : FilterType::none;
-    s.filterEvery = f.getOr<int>("every", 20);
+    s.filterEvery = f.getOr<int>("every", s.filterEvery);
     if (s.filterEvery < 1) f.fail("every", fmt::format("must be a positive number of steps, got {}", s.filterEvery));
     s.freeSurfaceReinitialisation = d.getOr<bool>("freeSurfaceReinitialisation", false);
     s.densitySummation = d.getOr<bool>("densitySummation", false);
@@ -135,9 +153,9 @@ SphSchemes SphSchemes::parse(const Dict& d) {
 
     const Dict t = d.subOrEmpty("timeStepping");
     t.allowOnly({"scheme", "advectionCFL", "acousticCFL"});
-    s.dualCriteria = t.choiceOr("scheme", {"dualCriteria", "singleCriterion"}, "dualCriteria") == "dualCriteria";
-    s.advectionCFL = t.positiveOr("advectionCFL", 0.25);
-    s.acousticCFL = t.positiveOr("acousticCFL", 0.6);
+    s.dualCriteria = t.choiceOr("scheme", {"dualCriteria", "singleCriterion"}, s.dualCriteria ? "dualCriteria" : "singleCriterion") == "dualCriteria";
+    s.advectionCFL = t.positiveOr("advectionCFL", s.advectionCFL);
+    s.acousticCFL = t.positiveOr("acousticCFL", s.acousticCFL);
     if (s.acousticCFL > 1.0) t.fail("acousticCFL", fmt::format("{} is above the stability limit 1", s.acousticCFL));
     s.geometry = d.choiceOr("pairGeometry", {"frozen", "updated"}, "frozen") == "frozen" ? GeometryMode::frozen
                                                                                            : GeometryMode::updated;

@@ -43,6 +43,7 @@ enum class FilterType { none, instant, incremental };
 enum class GeometryMode { frozen, updated };
 
 struct SphSchemes {
+    std::string preset;                 // fast, balanced, accurate: the defaults of the keys below; empty: none
     SchemeType scheme = SchemeType::riemann;
     bool limiter = true;                // riemann: low-dissipation limiter (false: plain acoustic solver)
     double eta = 3.0;
@@ -63,6 +64,7 @@ struct SphSchemes {
 
     static SphSchemes read(const std::filesystem::path& caseDir);
     static SphSchemes parse(const Dict& d);   // the same checks on a dictionary already read
+    static SphSchemes fromPreset(const std::string& name);
 };
 
 // system/controlDict

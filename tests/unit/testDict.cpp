@@ -206,7 +206,7 @@ TEST_F(CaseDirectory, SphSchemesErrors) {
     EXPECT_EQ(schemesError(""), "system/sphSchemes:1: missing key 'interaction'");
     // The full list of top-level keys: update it with every key added to system/sphSchemes.
     EXPECT_EQ(schemesError("interaction: { scheme: riemann }\nkernal: { type: wendlandC2 }\n"),
-              "system/sphSchemes:2: key 'kernal': unknown key; valid keys: interaction, kernel, densityFilter, "
+              "system/sphSchemes:2: key 'kernal': unknown key; valid keys: preset, interaction, kernel, densityFilter, "
               "freeSurfaceReinitialisation, densitySummation, transportVelocity, divergenceCorrection, timeStepping, "
               "pairGeometry, "
               "sortEvery");
@@ -244,6 +244,35 @@ TEST_F(CaseDirectory, SphSchemesErrors) {
               "system/sphSchemes:2: key 'pairGeometry': unknown type 'moving'; valid types: frozen, updated");
     EXPECT_EQ(schemesError("interaction: { scheme: riemann }\nsortEvery: 0\n"),
               "system/sphSchemes:2: key 'sortEvery': must be a positive number of steps, got 0");
+}
+
+// A preset gives the interaction, kernel, density filter and time stepping; a key the case names overrides it.
+TEST_F(CaseDirectory, SphSchemesPresets) {
+    for (const std::string name : {"fast", "balanced", "accurate"}) {
+        const SphSchemes preset = SphSchemes::fromPreset(name);
+        write("system/sphSchemes", "preset: " + name + "\n");
+        const SphSchemes s = SphSchemes::read(dir_);
+        EXPECT_EQ(s.preset, name);
+        EXPECT_EQ(s.scheme, preset.scheme);
+        EXPECT_EQ(s.limiter, preset.limiter);
+        EXPECT_EQ(s.alpha, preset.alpha);
+        EXPECT_EQ(s.kernel, preset.kernel);
+        EXPECT_EQ(s.filter, preset.filter);
+        EXPECT_EQ(s.filterEvery, preset.filterEvery);
+        EXPECT_EQ(s.dualCriteria, preset.dualCriteria);
+        write("system/sphSchemes", "preset: " + name + "\nkernel: { hOverDx: 1.5 }\ntimeStepping: { scheme: singleCriterion }\n");
+        const SphSchemes overridden = SphSchemes::read(dir_);
+        EXPECT_EQ(overridden.hOverDx, 1.5);
+        EXPECT_EQ(overridden.kernel, preset.kernel);
+        EXPECT_FALSE(overridden.dualCriteria);
+        EXPECT_EQ(overridden.filter, preset.filter);
+    }
+    const SphSchemes fast = SphSchemes::fromPreset("fast"), accurate = SphSchemes::fromPreset("accurate");
+    EXPECT_FALSE(fast.scheme == accurate.scheme && fast.alpha == accurate.alpha && fast.limiter == accurate.limiter &&
+                 fast.kernel == accurate.kernel && fast.filter == accurate.filter && fast.dualCriteria == accurate.dualCriteria)
+        << "fast and accurate are the same numerics";
+    EXPECT_EQ(schemesError("preset: quick\n"),
+              "system/sphSchemes:1: key 'preset': unknown type 'quick'; valid types: fast, balanced, accurate");
 }
 
 TEST_F(CaseDirectory, ControlDictErrors) {

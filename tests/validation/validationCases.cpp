@@ -9,7 +9,7 @@
 //   - hydrostatic tank: pressure profile against rho g (H - y), residual velocity after settling;
 //   - start-up Poiseuille flow (Morris 1997): velocity profiles against the series solution;
 //   - Taylor-Green, Re = 100: decay rate against -8 pi^2 / Re at three resolutions and three schemes, and its order.
-#include "../physics/TestCase.hpp"
+#include "ReferenceCases.hpp"
 
 #include <fmt/format.h>
 #include <fmt/ostream.h>
@@ -25,38 +25,8 @@ namespace fs = std::filesystem;
 
 namespace {
 
-const fs::path referenceDir = fs::path(SLUICE_SOURCE_DIR) / "tests/validation/reference";
-
-// The numeric rows of a CSV (lines starting with '#' and the header skipped); `keep` selects by first field.
-std::vector<std::vector<double>> readCsv(const fs::path& file, const std::string& firstField = "") {
-    std::ifstream in(file);
-    if (!in) throw std::runtime_error("cannot read " + file.string());
-    std::vector<std::vector<double>> rows;
-    std::string line;
-    bool header = true;
-    while (std::getline(in, line)) {
-        if (line.empty() || line[0] == '#') continue;
-        if (header) { header = false; continue; }
-        std::stringstream fields(line);
-        std::string field;
-        std::vector<double> row;
-        bool first = true, keep = firstField.empty();
-        while (std::getline(fields, field, ',')) {
-            if (first && !firstField.empty()) keep = field == firstField;
-            else row.push_back(field.empty() || field == "nan" ? std::nan("") : std::stod(field));
-            first = false;
-        }
-        if (keep) rows.push_back(row);
-    }
-    return rows;
-}
-
-// Linear interpolation of y(x) on sorted samples; NaN outside.
-double interpolate(const std::vector<double>& x, const std::vector<double>& y, double at) {
-    for (std::size_t k = 1; k < x.size(); ++k)
-        if (x[k - 1] <= at && at <= x[k]) return y[k - 1] + (y[k] - y[k - 1]) * (at - x[k - 1]) / (x[k] - x[k - 1]);
-    return std::nan("");
-}
+using reference::interpolate;
+using reference::readCsv;
 
 struct Metric {
     std::string validation, name;
@@ -127,52 +97,25 @@ void plotScript(const fs::path& dir, const std::string& name, const std::string&
 
 // ---- dam break, square column: Martin & Moyce (1952) -------------------------------------------------------
 void martinMoyce(Report& report, bool full) {
+    namespace sc = reference::squareColumn;
     const std::string name = "damBreak square column (Martin & Moyce)";
     const fs::path dir = report.dir("martinMoyce");
-    const auto reference = readCsv(referenceDir / "martin_moyce_1952_front_n2_1_a2p25in.csv");
-    std::vector<double> Tr, Zr;
-    for (const auto& r : reference) Tr.push_back(r[0]), Zr.push_back(r[1]);
-    const double a = 0.3, g = 9.81, Tend = 3.0, scale = std::sqrt(a / g);
-    std::vector<std::string> plots = {fmt::format("'{}' using 1:2 with points pt 7 title 'Martin & Moyce 1952'",
-                                                  (referenceDir / "martin_moyce_1952_front_n2_1_a2p25in.csv").string())};
+    std::vector<std::string> plots = {
+        fmt::format("'{}' using 1:2 with points pt 7 title 'Martin & Moyce 1952'", sc::frontFile.string())};
     const std::vector<int> resolutions = full ? std::vector<int>{20, 40, 80} : std::vector<int>{20, 40};
     for (const int n : resolutions) {
         cases::TestCase c("damBreak2D", fmt::format("mm{}", n));
-        const double dx = a / n;
-        c.write("system/particleDict", fmt::format("dx: {}\nregions:\n"
-                                                   "  - {{ type: tank, wall: tank, min: [0, 0], max: [{}, {}], layers: 3 }}\n"
-                                                   "  - {{ type: box, fluid: water, min: [0, 0], max: [{}, {}], hydrostatic: true }}\n",
-                                                   dx, 6 * a, 2 * a, a, a));
-        c.set("system/controlDict", "endTime", fmt::format("{}", Tend * scale));
-        c.set("system/controlDict", "writeInterval", fmt::format("{}", Tend * scale));
-        std::ifstream in(c.dir() / "system/controlDict");
-        std::string text((std::istreambuf_iterator<char>(in)), {});
-        text = text.substr(0, text.find("functions:"));
-        text += fmt::format("functions:\n  front: {{ type: surgeFront, axis: x, interval: {} }}\n", 0.02 * scale);
-        c.write("system/controlDict", text);
+        sc::setUp(c, n, 3.0);
         c.generate<2>();
         if (!ran(report, c, name, fmt::format("a/dx = {}", n))) continue;
-        const auto rows = readCsv(c.dir() / "postProcessing/front/0/surgeFront.csv");
+        const sc::Front front = sc::front(c);
         std::ofstream csv(dir / fmt::format("front_n{}.csv", n));
-        fmt::print(csv, "# surge front Z = x/a against T = t sqrt(g/a), a = {} m, a/dx = {}\nT,Z\n", a, n);
-        std::vector<double> T, Z;
-        for (const auto& r : rows) {
-            T.push_back(r[0] / scale), Z.push_back(r[1] / a);
-            fmt::print(csv, "{:.6g},{:.6g}\n", T.back(), Z.back());
-        }
-        double maxDev = 0, sum2 = 0;
-        int count = 0;
-        for (std::size_t k = 0; k < Tr.size(); ++k) {
-            const double z = interpolate(T, Z, Tr[k]);
-            if (std::isnan(z)) continue;
-            maxDev = std::max(maxDev, std::abs(z - Zr[k]));
-            sum2 += (z - Zr[k]) * (z - Zr[k]);
-            ++count;
-        }
+        fmt::print(csv, "# surge front Z = x/a against T = t sqrt(g/a), a = {} m, a/dx = {}\nT,Z\n", sc::a, n);
+        for (std::size_t k = 0; k < front.T.size(); ++k) fmt::print(csv, "{:.6g},{:.6g}\n", front.T[k], front.Z[k]);
         // The experiment's gate lifts in a finite time, so its front lags any instantaneous release early on
         // (about 0.2 a at T = 1 in the literature's SPH and VOF comparisons): bounds of 0.4 a (max) and 0.25 a (RMS).
-        report.add({name, fmt::format("front max |Z - Z_exp|, a/dx = {}", n), maxDev, 0, 0.4, "over the measured T <= 3"});
-        report.add({name, fmt::format("front RMS (Z - Z_exp), a/dx = {}", n), std::sqrt(sum2 / count), 0, 0.25, ""});
+        report.add({name, fmt::format("front max |Z - Z_exp|, a/dx = {}", n), front.maxDeviation, 0, 0.4, "over the measured T <= 3"});
+        report.add({name, fmt::format("front RMS (Z - Z_exp), a/dx = {}", n), front.rms, 0, 0.25, ""});
         plots.push_back(fmt::format("'{}' using 1:2 with lines lw 2 title 'Sluice a/dx = {}'",
                                     (dir / fmt::format("front_n{}.csv", n)).string(), n));
     }
@@ -180,51 +123,24 @@ void martinMoyce(Report& report, bool full) {
 }
 
 // ---- dam break 2H x H: Zhou (1999) / Buchner (2002), sensor P1 -------------------------------------------
-struct PressureFeatures {
-    double impact, firstPeak, quasiStatic, secondPeak;
-};
-
-PressureFeatures features(const std::vector<double>& T, const std::vector<double>& p) {
-    PressureFeatures f{std::nan(""), 0, 0, 0};
-    double sum = 0;
-    int n = 0;
-    for (std::size_t k = 0; k < T.size(); ++k) {
-        if (std::isnan(f.impact) && T[k] > 2 && p[k] > 0.2) f.impact = T[k];
-        if (T[k] >= 2.4 && T[k] <= 3.2) f.firstPeak = std::max(f.firstPeak, p[k]);
-        if (T[k] >= 3.3 && T[k] <= 5.0) sum += p[k], ++n;
-        if (T[k] >= 5.5 && T[k] <= 6.3) f.secondPeak = std::max(f.secondPeak, p[k]);
-    }
-    f.quasiStatic = n ? sum / n : std::nan("");
-    return f;
-}
-
 void buchner(Report& report, bool full) {
+    namespace bu = reference::buchner;
     const std::string name = "damBreak 2H x H, P1 (Buchner)";
     const fs::path dir = report.dir("buchnerP1");
-    const double H = 0.6, g = 9.81, rhogH = 1000 * g * H, scale = std::sqrt(H / g);
     const int n = full ? 120 : 40;   // H/dx
     cases::TestCase c("damBreak2D", "buchner");
-    c.set("system/particleDict", "dx", fmt::format("{}", H / n));
-    c.set("system/controlDict", "endTime", fmt::format("{}", (full ? 7.0 : 6.5) * scale));
-    c.set("system/controlDict", "writeInterval", fmt::format("{}", 7.0 * scale));
+    bu::setUp(c, n, full ? 7.0 : 6.5);
     c.generate<2>();
     if (!ran(report, c, name, fmt::format("H/dx = {}", n))) return;
-    std::vector<double> T, p;
+    const bu::Series series = bu::simulated(c);
     std::ofstream csv(dir / "P1.csv");
     fmt::print(csv, "# P1 at (5.366H, 0.2H): Shepard kernel average over the fluid within 2h (h = 1.3 dx), sampled "
                     "at 1 kHz; H/dx = {}\nT,p_over_rhogH\n", n);
-    for (const auto& r : readCsv(c.dir() / "postProcessing/P1/0/probes.csv")) {
-        if (std::isnan(r[1])) continue;
-        T.push_back(r[0] / scale), p.push_back(r[1] / rhogH);
-        fmt::print(csv, "{:.6g},{:.6g}\n", T.back(), p.back());
-    }
-    const PressureFeatures sim = features(T, p);
-    const fs::path refFile = referenceDir / "buchner2002_zhou1999_dambreak_wall_pressure.csv";
-    for (const std::string series : {"pysph_P1", "trixi_P1"}) {
-        std::vector<double> Tr, pr;
-        for (const auto& r : readCsv(refFile, series)) Tr.push_back(r[0]), pr.push_back(r[1]);
-        const PressureFeatures ref = features(Tr, pr);
-        const std::string against = " vs " + series;
+    for (std::size_t k = 0; k < series.T.size(); ++k) fmt::print(csv, "{:.6g},{:.6g}\n", series.T[k], series.p[k]);
+    const bu::Features sim = bu::features(series);
+    for (const std::string& digitisation : bu::digitisations) {
+        const bu::Features ref = bu::features(bu::measured(digitisation));
+        const std::string against = " vs " + digitisation;
         // Bounds: the digitisations differ by 0.02-0.05; SPH impact peaks depend on the sensor's averaging.
         report.add({name, "first-impact time T" + against, sim.impact, ref.impact, 0.15, "first T > 2 with p > 0.2 rho g H"});
         report.add({name, "first peak p/(rho g H), T 2.4-3.2" + against, sim.firstPeak, ref.firstPeak, 0.35 * ref.firstPeak, ""});
@@ -232,10 +148,11 @@ void buchner(Report& report, bool full) {
         if (full)
             report.add({name, "second peak, T 5.5-6.3" + against, sim.secondPeak, ref.secondPeak, 0.5 * ref.secondPeak, ""});
     }
+    const std::string refFile = bu::file.string();
     plotScript(dir, "P1", fmt::format("Dam break 2H x H: pressure at P1, H/dx = {}", n), "T = t sqrt(g/H)",
                "p / (rho g H)",
-               {fmt::format("'< grep ^pysph_P1 {}' using 2:3 with points pt 7 title 'Buchner 2002 (PySPH digitisation)'", refFile.string()),
-                fmt::format("'< grep ^trixi_P1 {}' using 2:3 with points pt 6 title 'Buchner 2002 (TrixiParticles digitisation)'", refFile.string()),
+               {fmt::format("'< grep ^pysph_P1 {}' using 2:3 with points pt 7 title 'Buchner 2002 (PySPH digitisation)'", refFile),
+                fmt::format("'< grep ^trixi_P1 {}' using 2:3 with points pt 6 title 'Buchner 2002 (TrixiParticles digitisation)'", refFile),
                 fmt::format("'{}' using 1:2 with lines title 'Sluice'", (dir / "P1.csv").string())});
 }
 
@@ -246,12 +163,9 @@ void hydrostatic(Report& report, bool full) {
     const double H = 0.9, g = 1.0;
     cases::TestCase c("hydrostaticTank2D", "hydrostaticValidation");
     c.set("system/controlDict", "endTime", full ? "20" : "10");
-    std::ifstream in(c.dir() / "system/controlDict");
-    std::string text((std::istreambuf_iterator<char>(in)), {});
     std::string points;
     for (int k = 1; k <= 17; ++k) points += fmt::format("{}[1, {}]", k > 1 ? ", " : "", 0.05 * k);
-    text += fmt::format("functions:\n  profile: {{ type: probes, points: [{}], interval: 1 }}\n", points);
-    c.write("system/controlDict", text);
+    reference::setFunctions(c, fmt::format("  profile: {{ type: probes, points: [{}], interval: 1 }}\n", points));
     c.generate<2>();
     if (!ran(report, c, name, "still tank")) return;
     const auto rows = readCsv(c.dir() / "postProcessing/profile/0/probes.csv");
@@ -313,64 +227,32 @@ void taylorGreen(Report& report, bool full) {
 }
 
 // ---- start-up plane Poiseuille flow: Morris, Fox & Zhu (1997) -------------------------------------------------
-// Plates at y = 0 and y = L (no-slip walls), periodic along x, driven from rest by the body force F (entered as
-// gravity). The profile u(y, t), averaged over each lattice row, against the series solution at the times of
-// the reference file.
 void poiseuille(Report& report, bool full) {
+    namespace po = reference::poiseuille;
     const std::string name = "Poiseuille start-up (Morris 1997)";
     const fs::path dir = report.dir("poiseuille");
-    const double L = 1e-3, nu = 1e-6, F = 2e-4, pi = std::numbers::pi;
     const int n = full ? 40 : 20;
-    const double dx = L / n, width = 8 * dx, end = full ? 1.0 : 0.225;
+    const double end = full ? 1.0 : 0.225;
     cases::TestCase c("hydrostaticTank2D", "poiseuille");
-    c.write("constant/physicalProperties",
-            fmt::format("dimension: 2\ngravity: [{}, 0]\nfluids:\n  water: {{ rho0: 1000, nu: {}, Umax: {}, eos: {{ type: linear }} }}\n"
-                        "walls:\n  plates: {{ noSlip: true }}\nperiodic: [x]\ndomain: {{ min: [0, {}], max: [{}, {}] }}\n",
-                        F, nu, F * L * L / (8 * nu), -4 * dx, width, L + 4 * dx));
-    c.write("system/particleDict",
-            fmt::format("dx: {}\nregions:\n  - {{ type: tank, wall: plates, min: [0, 0], max: [{}, {}], layers: 3, open: [xmin, xmax] }}\n"
-                        "  - {{ type: box, fluid: water, min: [0, 0], max: [{}, {}] }}\n", dx, width, L, width, L));
-    c.write("system/sphSchemes", "interaction: { scheme: riemann, limiter: lowDissipation, eta: 3 }\n"
-                                 "kernel: { type: wendlandC2, hOverDx: 1.3 }\n");
-    c.set("system/controlDict", "endTime", fmt::format("{}", end));
-    c.set("system/controlDict", "writeInterval", "0.0225");
+    po::setUp(c, n, end);
     c.generate<2>();
     if (!ran(report, c, name, fmt::format("L/dx = {}", n))) return;
-    auto exact = [&](double y, double t) {
-        double u = F / (2 * nu) * y * (L - y);
-        for (int k = 0; k < 200; ++k) {
-            const double m = 2 * k + 1;
-            u -= 4 * F * L * L / (nu * pi * pi * pi * m * m * m) * std::sin(m * pi * y / L) * std::exp(-m * m * pi * pi * nu * t / (L * L));
-        }
-        return u;
-    };
     std::ofstream csv(dir / "profiles.csv");
     fmt::print(csv, "# u(y, t) of start-up Poiseuille flow, L/dx = {}: lattice-row averages against the series\n"
                     "t,y_over_L,u,u_exact\n", n);
-    for (const double t : {0.0225, 0.045, 0.1125, 0.225, 1.0}) {
-        if (t > end + 1e-9) continue;
-        const auto s = c.read<2>(timeName(t, 6));
-        std::map<long, std::pair<double, int>> rows;
-        for (std::size_t i = 0; i < s.particles.nFluid; ++i) {
-            auto& row = rows[std::lround(s.particles.pos[i].y() / dx - 0.5)];
-            row.first += s.particles.vel[i].x(), row.second += 1;
-        }
+    std::vector<std::string> plots;
+    for (std::size_t b = 0; b < po::times.size() && po::times[b] <= end + 1e-9; ++b) {
+        const double t = po::times[b];
         double e2 = 0, r2 = 0;
-        for (const auto& [k, row] : rows) {
-            const double y = (k + 0.5) * dx, u = row.first / row.second, ue = exact(y, s.info.time);
-            e2 += (u - ue) * (u - ue), r2 += ue * ue;
-            fmt::print(csv, "{},{:.6g},{:.6g},{:.6g}\n", t, y / L, u, ue);
+        for (const auto& row : po::profile(c, n, t)) {
+            e2 += (row.u - row.uExact) * (row.u - row.uExact), r2 += row.uExact * row.uExact;
+            fmt::print(csv, "{},{:.6g},{:.6g},{:.6g}\n", t, row.y / po::L, row.u, row.uExact);
         }
         fmt::print(csv, "\n\n");   // one gnuplot data block per time
         // At most 1.0 % measured at L/dx = 20 and 0.8 % at 40: the bound is twice the coarse run's error.
         report.add({name, fmt::format("L2 profile error, t = {} s, L/dx = {}", t, n), std::sqrt(e2 / r2), 0, 0.02, ""});
-    }
-    std::vector<std::string> plots;
-    const char* times[] = {"0.0225", "0.045", "0.1125", "0.225", "1"};
-    for (int b = 0; b < (full ? 5 : 4); ++b) {
         plots.push_back(fmt::format("'{}' index {} using 3:2 with points pt 7 notitle", (dir / "profiles.csv").string(), b));
-        plots.push_back(fmt::format("'{}' index {} using 4:2 with lines title 'series, t = {} s'", (dir / "profiles.csv").string(),
-                                    b, times[b]));
+        plots.push_back(fmt::format("'{}' index {} using 4:2 with lines title 'series, t = {} s'", (dir / "profiles.csv").string(), b, t));
     }
     plotScript(dir, "profiles", fmt::format("Start-up Poiseuille flow, L/dx = {}", n), "u (m/s)", "y / L", plots);
 }

@@ -1,0 +1,224 @@
+#pragma once
+// The reference cases that the validation report (validationCases) and the accuracy-cost study (accuracyCost)
+// both run: how each is set up from a tutorial, and how its result is measured against the data of
+// tests/validation/reference (copied from ../shared/reference) or an exact solution.
+#include "../physics/TestCase.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <numbers>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace sluice::reference {
+
+inline const std::filesystem::path dataDir = std::filesystem::path(SLUICE_SOURCE_DIR) / "tests/validation/reference";
+
+// The numeric rows of a CSV (lines starting with '#' and the header skipped); a non-empty `firstField` keeps the
+// rows whose first field it is, without that field.
+inline std::vector<std::vector<double>> readCsv(const std::filesystem::path& file, const std::string& firstField = "") {
+    std::ifstream in(file);
+    if (!in) throw std::runtime_error("cannot read " + file.string());
+    std::vector<std::vector<double>> rows;
+    std::string line;
+    bool header = true;
+    while (std::getline(in, line)) {
+        if (line.empty() || line[0] == '#') continue;
+        if (header) { header = false; continue; }
+        std::stringstream fields(line);
+        std::string field;
+        std::vector<double> row;
+        bool first = true, keep = firstField.empty();
+        while (std::getline(fields, field, ',')) {
+            if (first && !firstField.empty()) keep = field == firstField;
+            else row.push_back(field.empty() || field == "nan" ? std::nan("") : std::stod(field));
+            first = false;
+        }
+        if (keep) rows.push_back(row);
+    }
+    return rows;
+}
+
+// Linear interpolation of y(x) on sorted samples; NaN outside.
+inline double interpolate(const std::vector<double>& x, const std::vector<double>& y, double at) {
+    for (std::size_t k = 1; k < x.size(); ++k)
+        if (x[k - 1] <= at && at <= x[k]) return y[k - 1] + (y[k] - y[k - 1]) * (at - x[k - 1]) / (x[k] - x[k - 1]);
+    return std::nan("");
+}
+
+// Replaces everything from a case file's `functions:` key on by `functions`.
+inline void setFunctions(cases::TestCase& c, const std::string& functions) {
+    std::ifstream in(c.dir() / "system/controlDict");
+    std::string text((std::istreambuf_iterator<char>(in)), {});
+    c.write("system/controlDict", text.substr(0, text.find("functions:")) + "functions:\n" + functions);
+}
+
+// ---- dam break, square column: Martin & Moyce (1952), n^2 = 1 --------------------------------------------------
+namespace squareColumn {
+constexpr double a = 0.3, g = 9.81;
+inline double timeScale() { return std::sqrt(a / g); }
+inline const std::filesystem::path frontFile = dataDir / "martin_moyce_1952_front_n2_1_a2p25in.csv";
+
+// The damBreak2D tutorial with a column a x a at a/dx = n in a tank 6a x 2a, run to T = t sqrt(g/a) = Tend,
+// with the surge front sampled every 0.02 T.
+inline void setUp(cases::TestCase& c, int n, double Tend) {
+    c.write("system/particleDict", fmt::format("dx: {}\nregions:\n"
+                                               "  - {{ type: tank, wall: tank, min: [0, 0], max: [{}, {}], layers: 3 }}\n"
+                                               "  - {{ type: box, fluid: water, min: [0, 0], max: [{}, {}], hydrostatic: true }}\n",
+                                               a / n, 6 * a, 2 * a, a, a));
+    c.set("system/controlDict", "endTime", fmt::format("{}", Tend * timeScale()));
+    c.set("system/controlDict", "writeInterval", fmt::format("{}", Tend * timeScale()));
+    setFunctions(c, fmt::format("  front: {{ type: surgeFront, axis: x, interval: {} }}\n", 0.02 * timeScale()));
+}
+
+struct Front {
+    std::vector<double> T, Z;   // Z = x_front / a against T
+    double maxDeviation, rms;   // from the experiment, over its measured T
+};
+
+inline Front front(const cases::TestCase& c) {
+    Front f{};
+    for (const auto& r : readCsv(c.dir() / "postProcessing/front/0/surgeFront.csv"))
+        f.T.push_back(r[0] / timeScale()), f.Z.push_back(r[1] / a);
+    double sum2 = 0;
+    int count = 0;
+    for (const auto& r : readCsv(frontFile)) {
+        const double z = interpolate(f.T, f.Z, r[0]);
+        if (std::isnan(z)) continue;
+        f.maxDeviation = std::max(f.maxDeviation, std::abs(z - r[1]));
+        sum2 += (z - r[1]) * (z - r[1]);
+        ++count;
+    }
+    f.rms = count ? std::sqrt(sum2 / count) : std::nan("");
+    return f;
+}
+} // namespace squareColumn
+
+// ---- dam break 2H x H: Zhou (1999) / Buchner (2002), pressure sensor P1 ---------------------------------------
+namespace buchner {
+constexpr double H = 0.6, g = 9.81, rhogH = 1000 * g * H;
+inline double timeScale() { return std::sqrt(H / g); }
+inline const std::filesystem::path file = dataDir / "buchner2002_zhou1999_dambreak_wall_pressure.csv";
+inline const std::vector<std::string> digitisations = {"pysph_P1", "trixi_P1"};
+
+// The damBreak2D tutorial (its P1 probe: a Shepard kernel average at 1 kHz) at H/dx = n, run to T = Tend.
+inline void setUp(cases::TestCase& c, int n, double Tend) {
+    c.set("system/particleDict", "dx", fmt::format("{}", H / n));
+    c.set("system/controlDict", "endTime", fmt::format("{}", Tend * timeScale()));
+    c.set("system/controlDict", "writeInterval", fmt::format("{}", Tend * timeScale()));
+}
+
+struct Series {
+    std::vector<double> T, p;   // p / (rho g H) against T = t sqrt(g/H)
+};
+
+inline Series simulated(const cases::TestCase& c) {
+    Series s;
+    for (const auto& r : readCsv(c.dir() / "postProcessing/P1/0/probes.csv"))
+        if (!std::isnan(r[1])) s.T.push_back(r[0] / timeScale()), s.p.push_back(r[1] / rhogH);
+    return s;
+}
+
+inline Series measured(const std::string& digitisation) {
+    Series s;
+    for (const auto& r : readCsv(file, digitisation)) s.T.push_back(r[0]), s.p.push_back(r[1]);
+    return s;
+}
+
+// The centred moving average over a window of `width` in T: what a record sampled that coarsely can show.
+inline Series smoothed(const Series& s, double width) {
+    Series out{s.T, {}};
+    std::size_t lo = 0, hi = 0;
+    double sum = 0;
+    for (std::size_t k = 0; k < s.T.size(); ++k) {
+        while (hi < s.T.size() && s.T[hi] <= s.T[k] + width / 2) sum += s.p[hi++];
+        while (s.T[lo] < s.T[k] - width / 2) sum -= s.p[lo++];
+        out.p.push_back(sum / static_cast<double>(hi - lo));
+    }
+    return out;
+}
+
+struct Features {
+    double impact, firstPeak, quasiStatic, secondPeak;
+};
+
+// First impact: the first T > 2 with p > 0.2 rho g H; the peaks: maxima over T 2.4-3.2 and 5.5-6.3; the
+// quasi-static level: the mean over T 3.3-5.
+inline Features features(const Series& s) {
+    Features f{std::nan(""), 0, 0, 0};
+    double sum = 0;
+    int n = 0;
+    for (std::size_t k = 0; k < s.T.size(); ++k) {
+        const double T = s.T[k], p = s.p[k];
+        if (std::isnan(f.impact) && T > 2 && p > 0.2) f.impact = T;
+        if (T >= 2.4 && T <= 3.2) f.firstPeak = std::max(f.firstPeak, p);
+        if (T >= 3.3 && T <= 5.0) sum += p, ++n;
+        if (T >= 5.5 && T <= 6.3) f.secondPeak = std::max(f.secondPeak, p);
+    }
+    f.quasiStatic = n ? sum / n : std::nan("");
+    return f;
+}
+} // namespace buchner
+
+// ---- start-up plane Poiseuille flow: Morris, Fox & Zhu (1997) ---------------------------------------------------
+// Plates at y = 0 and y = L (no-slip walls), periodic along x, driven from rest by the body force F (entered as
+// gravity). The profile u(y, t), averaged over each lattice row, against the series solution.
+namespace poiseuille {
+constexpr double L = 1e-3, nu = 1e-6, F = 2e-4;
+inline const std::vector<double> times = {0.0225, 0.045, 0.1125, 0.225, 1.0};   // s, those of the reference file
+
+// From the hydrostaticTank2D tutorial: a channel L wide and 8 dx long at L/dx = n, run to `end` s.
+inline void setUp(cases::TestCase& c, int n, double end) {
+    const double dx = L / n, length = 8 * dx;
+    c.write("constant/physicalProperties",
+            fmt::format("dimension: 2\ngravity: [{}, 0]\nfluids:\n  water: {{ rho0: 1000, nu: {}, Umax: {}, eos: {{ type: linear }} }}\n"
+                        "walls:\n  plates: {{ noSlip: true }}\nperiodic: [x]\ndomain: {{ min: [0, {}], max: [{}, {}] }}\n",
+                        F, nu, F * L * L / (8 * nu), -4 * dx, length, L + 4 * dx));
+    c.write("system/particleDict",
+            fmt::format("dx: {}\nregions:\n  - {{ type: tank, wall: plates, min: [0, 0], max: [{}, {}], layers: 3, open: [xmin, xmax] }}\n"
+                        "  - {{ type: box, fluid: water, min: [0, 0], max: [{}, {}] }}\n", dx, length, L, length, L));
+    c.write("system/sphSchemes", "interaction: { scheme: riemann, limiter: lowDissipation, eta: 3 }\n"
+                                 "kernel: { type: wendlandC2, hOverDx: 1.3 }\ndensityFilter: { type: none }\n"
+                                 "timeStepping: { scheme: dualCriteria }\n");
+    c.set("system/controlDict", "endTime", fmt::format("{}", end));
+    c.set("system/controlDict", "writeInterval", "0.0225");
+}
+
+inline double exact(double y, double t) {
+    constexpr double pi = std::numbers::pi;
+    double u = F / (2 * nu) * y * (L - y);
+    for (int k = 0; k < 200; ++k) {
+        const double m = 2 * k + 1;
+        u -= 4 * F * L * L / (nu * pi * pi * pi * m * m * m) * std::sin(m * pi * y / L) * std::exp(-m * m * pi * pi * nu * t / (L * L));
+    }
+    return u;
+}
+
+struct Row {
+    double y, u, uExact;
+};
+
+// The written time `t`, averaged over each lattice row of a case at L/dx = n.
+inline std::vector<Row> profile(const cases::TestCase& c, int n, double t) {
+    const double dx = L / n;
+    const auto s = c.read<2>(timeName(t, 6));
+    std::map<long, std::pair<double, int>> rows;
+    for (std::size_t i = 0; i < s.particles.nFluid; ++i) {
+        auto& row = rows[std::lround(s.particles.pos[i].y() / dx - 0.5)];
+        row.first += s.particles.vel[i].x(), row.second += 1;
+    }
+    std::vector<Row> out;
+    for (const auto& [k, row] : rows) {
+        const double y = (k + 0.5) * dx;
+        out.push_back({y, row.first / row.second, exact(y, s.info.time)});
+    }
+    return out;
+}
+} // namespace poiseuille
+
+} // namespace sluice::reference
