@@ -1,5 +1,5 @@
 // accuracyCost: what accuracy costs in time. Every case with a quantitative error against a reference runs at
-// several resolutions under each setting, one sphSchemes axis changed from the case's own scheme at a time,
+// several resolutions under each setting (one sphSchemes axis changed from the case's own scheme, or a preset),
 // and every run records its particles, steps, wall time, particle-steps per second and error(s). The study writes
 //   OUT/accuracy-cost.csv   one row per run and error, sorted by wall time within each error, Pareto front marked;
 //   OUT/accuracy-cost.md    the tables: error and wall time per setting and resolution, the Pareto fronts, the
