@@ -94,11 +94,11 @@ SphSchemes SphSchemes::read(const fs::path& caseDir) {
 }
 
 // The presets, chosen from the Pareto fronts of the accuracy-cost study (docs/accuracy-cost, where each is also
-// measured): Riemann with the low-dissipation limiter and the INSTANT filter every 20 steps in all three, since
-// the plain solver, WEIGHTED (unstable in the still tank from H/dx = 60) and INCREMENTAL (its 1 % density bias)
-// lie off every front. The cubic spline lowers the Taylor-Green and Poiseuille errors for a few percent more
-// time; single-criterion stepping halves the Taylor-Green and still-tank errors for twice the time. A key the
-// case names overrides its preset.
+// measured): Riemann with the low-dissipation limiter and the INSTANT filter every 20 steps in all three. The
+// plain solver and INCREMENTAL (its 1 % density bias) reach the fronts only as cheap coarse points, and WEIGHTED,
+// though on several fronts, goes non-finite in the still tank at H/dx = 120. The cubic spline lowers the
+// Taylor-Green and Poiseuille errors for a few percent more time; single-criterion stepping halves the
+// Taylor-Green and still-tank errors for twice the time. A key the case names overrides its preset.
 SphSchemes SphSchemes::fromPreset(const std::string& name) {
     SphSchemes s;
     s.preset = name;
