@@ -179,14 +179,14 @@ std::vector<Point> run(const StudyCase& sc, const Setting& setting, int n) {
     cases::TestCase c(sc.tutorial, fmt::format("accuracy.{}.{}.{}", sc.id, setting.id, n));
     sc.setUp(c, n);
     setScheme(c, setting.key, setting.value);
-    c.generate<2>();
+    const std::size_t particles = c.generate<2>();
     const auto start = std::chrono::steady_clock::now();
     const int status = c.run();
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     Point p{sc.id, "", setting.id, n};
     p.wall = wall;
     p.threads = tbb::info::default_concurrency();
-    p.particles = c.read<2>("0").particles.nFluid;
+    p.particles = particles;
     std::smatch end;
     const std::string log = c.log();
     if (std::regex_search(log, end, std::regex("(\\d+) advection steps, (\\d+) acoustic steps")))
@@ -196,8 +196,7 @@ std::vector<Point> run(const StudyCase& sc, const Setting& setting, int n) {
     if (status == 0) errors = sc.errors(c, n);
     else {
         p.status = "stopped";
-        const auto at = log.find("error: ");
-        fmt::print("  stopped: {}\n", at == std::string::npos ? "see the log" : log.substr(at + 7, log.find('\n', at) - at - 7));
+        fmt::print("  stopped: {}\n", c.stopReason());
     }
     std::vector<Point> points;
     for (std::size_t m = 0; m < sc.metrics.size(); ++m) {

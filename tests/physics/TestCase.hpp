@@ -55,10 +55,12 @@ public:
         writeSeries(dir_);
     }
 
-    template <int D> void generate() {
+    // Writes 0/ and returns the number of fluid particles.
+    template <int D> std::size_t generate() {
         auto generated = generateParticles<D>(dir_);
         writeTimeDirectory<D>(dir_, "0", {{0.0, 0, 0.0, generated.dx}, generated.particles, std::nullopt});
         writeSeries(dir_);
+        return generated.particles.nFluid;
     }
 
     int run(int threads = 0) {
@@ -66,6 +68,12 @@ public:
         return runCase(dir_, {threads}, log_);
     }
     std::string log() const { return log_.str(); }
+    // Why the last run stopped early: the solver's one-line error, without its "error: " prefix.
+    std::string stopReason() const {
+        const std::string text = log_.str();
+        const auto at = text.find("error: ");
+        return at == std::string::npos ? "see the log" : text.substr(at + 7, text.find('\n', at) - at - 7);
+    }
 
     template <int D> TimeState<D> read(const std::string& time) const { return readTimeDirectory<D>(dir_ / time); }
     template <int D> TimeState<D> latest() const { return read<D>(listTimes(dir_).back().second); }

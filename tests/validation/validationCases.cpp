@@ -79,10 +79,7 @@ private:
 // solver's reason, and the validation goes on with the next run.
 bool ran(Report& report, cases::TestCase& c, const std::string& validation, const std::string& run) {
     if (c.run() == 0) return true;
-    const std::string log = c.log();
-    const auto at = log.find("error: ");
-    const std::string reason = at == std::string::npos ? "see the log" : log.substr(at + 7, log.find('\n', at) - at - 7);
-    report.add({validation, run + ": the run stopped", 1, 0, 0, reason});
+    report.add({validation, run + ": the run stopped", 1, 0, 0, c.stopReason()});
     return false;
 }
 
