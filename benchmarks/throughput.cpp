@@ -57,9 +57,7 @@ int main(int argc, char** argv) {
         text.replace(at + 1, text.find('\n', at + 1) - at - 1, fmt::format("dx: {}", dx));
         std::ofstream(dir / "system/particleDict") << text;
 
-        CaseSetup setup;
-        setup.physics = PhysicalProperties::read(dir);
-        setup.schemes = SphSchemes::read(dir);
+        CaseSetup setup = CaseSetup::read(dir);
         auto generated = [&] {
             try {
                 auto g = generateParticles<2>(dir);

@@ -1,28 +1,14 @@
-# Shared: effects register themselves from static objects, and a shared library runs them all at load.
+# Shared: effects and function objects register themselves from static objects, which a shared library runs at
+# load; a new one is a new file in its folder, and no list here.
+file(GLOB EFFECTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/effects/*.cpp)
+file(GLOB FUNCTIONS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/functions/*.cpp)
 add_library(sluice SHARED
   case/Arguments.cpp
   case/CaseFiles.cpp
   case/Dict.cpp
   core/Simulation.cpp
-  effects/ArtificialViscosity.cpp
-  effects/DensityFilter.cpp
-  effects/EffectRegistry.cpp
-  effects/FixedWalls.cpp
-  effects/FreeSurfaceReinitialisation.cpp
-  effects/Gravity.cpp
-  effects/LaminarViscosity.cpp
-  effects/ParticleCollisions.cpp
-  effects/Periodic.cpp
-  effects/TransportVelocityCorrection.cpp
-  effects/WallFriction.cpp
-  functions/CsvFile.cpp
-  functions/Energy.cpp
-  functions/Forces.cpp
-  functions/FunctionObject.cpp
-  functions/Probes.cpp
-  functions/SampleGrid.cpp
-  functions/SurgeFront.cpp
-  functions/WaterHeight.cpp
+  ${EFFECTS}
+  ${FUNCTIONS}
   io/TimeDirectory.cpp
   io/TimeSelection.cpp
   neighbours/NeighbourSearch.cpp

@@ -27,6 +27,7 @@ add_executable(physicsTests
   physics/testRestart.cpp
   physics/testPostProcess.cpp
   physics/testStabilityMonitors.cpp
+  physics/testBodyForceTable.cpp
 )
 target_link_libraries(physicsTests PRIVATE sluice sluiceParticleGenerator GTest::gtest_main)
 target_compile_definitions(physicsTests PRIVATE SLUICE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -48,7 +48,7 @@ std::string timesText(const TimeList& times) {
 template <int D>
 int run(const fs::path& caseDir, const std::string& name, const Dict& entry, CaseSetup& setup, const TimeList& times,
         std::ostream& log) {
-    const auto function = FunctionRegistry::make<D>(entry, {name, caseDir, times.front().second, &setup, true});
+    const auto function = makeFunction<D>(entry, {name, caseDir, times.front().second, &setup, true});
     for (const auto& [time, timeName] : times) {
         const TimeState<D> state = readTimeDirectory<D>(caseDir / timeName);
         setup.dx = state.info.spacing;
@@ -71,9 +71,7 @@ int run(const fs::path& caseDir, const std::string& name, const Dict& entry, Cas
 
 int postProcess(const fs::path& caseDir, const PostProcessOptions& options, std::ostream& log) {
     const ControlDict control = ControlDict::read(caseDir);
-    CaseSetup setup;
-    setup.physics = PhysicalProperties::read(caseDir);
-    setup.schemes = SphSchemes::read(caseDir);
+    CaseSetup setup = CaseSetup::read(caseDir);
     const Dict entry = functionEntry(control, options.function);
 
     const TimeList all = listTimes(caseDir);

@@ -161,7 +161,7 @@ template <int D> int run(const fs::path& caseDir, const ControlDict& control, co
     RunTime runTime(caseDir, control, sim.time(), sim.step());
     std::vector<std::unique_ptr<FunctionObject<D>>> functions;
     for (const auto& [name, entry] : control.functions)
-        functions.push_back(FunctionRegistry::make<D>(entry, {name, caseDir, startName, &setup}));
+        functions.push_back(makeFunction<D>(entry, {name, caseDir, startName, &setup}));
     // Every function samples one snapshot of the solver's own state: the searches it needs are built once.
     auto executeFunctions = [&] {
         if (functions.empty()) return;
@@ -274,9 +274,7 @@ void requestStop(int signal) { stopSignal.store(signal); }
 
 int runCase(const fs::path& caseDir, const RunOptions& options, std::ostream& log) {
     const ControlDict control = ControlDict::read(caseDir);
-    CaseSetup setup;
-    setup.physics = PhysicalProperties::read(caseDir);
-    setup.schemes = SphSchemes::read(caseDir);
+    CaseSetup setup = CaseSetup::read(caseDir);
     const std::string startName = startDirectory(caseDir, control);
     const int threads = options.threads > 0 ? options.threads : tbb::info::default_concurrency();
     tbb::global_control limit(tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(threads));

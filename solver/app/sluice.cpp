@@ -13,13 +13,11 @@ int main(int argc, char** argv) {
     sluice::Arguments args("sluice", "Runs an SPH case directory (system/, constant/, time directories) to endTime.",
                            {{"case", "DIR", "case directory (default: the current directory)"},
                             {"threads", "N", "number of threads (default: all cores)"},
-                            {"listEffects", "", "list every effect that exists, and what enables it, then exit"}});
+                            {"listEffects", "", "list every effect, where its dictionary lives and its keys with their defaults, then exit"}});
     try {
         if (!args.parse(argc, argv)) return 0;
         if (args.has("listEffects")) {
-            auto types = sluice::EffectRegistry::types();
-            std::sort(types.begin(), types.end(), [](const auto& a, const auto& b) { return a.name < b.name; });
-            for (const auto& t : types) fmt::print("{:<28} {}\n", t.name, t.description);
+            fmt::print("{}", sluice::effectListing());
             return 0;
         }
         std::signal(SIGINT, sluice::requestStop);

@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
+#include <algorithm>
 #include <cmath>
 
 namespace sluice {
@@ -93,11 +94,14 @@ PhysicalProperties PhysicalProperties::parse(const Dict& d) {
         }
         if (!pp.domainMin) d.fail("periodic", "periodic axes need 'domain: { min: [...], max: [...] }'");
     }
-    if (d.has("effects")) pp.effects = d.names("effects");
-    for (const auto& name : pp.effects)
-        if (!EffectRegistry::find(name))
-            d.fail("effects", fmt::format("unknown effect '{}'; valid effects: {}", name,
-                                          fmt::join(EffectRegistry::names(), ", ")));
+    // The entries of `effects` are read by their effects (CaseSetup::parse); here only their names are checked.
+    const Dict effects = d.subOrEmpty("effects");
+    const auto valid = effectKeys(EffectHome::physicalProperties);
+    for (const auto& name : effects.keys())
+        if (std::find(valid.begin(), valid.end(), name) == valid.end())
+            effects.fail(name, fmt::format("unknown effect '{}'; effects with a dictionary here: {} (sluice "
+                                           "-listEffects lists every effect)", name,
+                                           valid.empty() ? "none" : fmt::format("{}", fmt::join(valid, ", "))));
     return pp;
 }
 
@@ -114,16 +118,17 @@ SphSchemes SphSchemes::read(const fs::path& caseDir) {
 SphSchemes SphSchemes::fromPreset(const std::string& name) {
     SphSchemes s;
     s.preset = name;
-    s.filter = FilterType::instant;
-    s.filterEvery = 20;
+    s.presetEffects = {{"densityFilter", "{ type: instant, every: 20 }"}};
     if (name == "balanced" || name == "accurate") s.kernel = KernelType::cubicSpline;
     if (name == "accurate") s.dualCriteria = false;
     return s;
 }
 
 SphSchemes SphSchemes::parse(const Dict& d) {
-    d.allowOnly({"preset", "interaction", "kernel", "densityFilter", "freeSurfaceReinitialisation", "densitySummation",
-                 "transportVelocity", "particleCollisions", "divergenceCorrection", "timeStepping", "pairGeometry", "sortEvery"});
+    std::vector<std::string> valid{"preset", "interaction", "kernel", "divergenceCorrection", "timeStepping",
+                                   "pairGeometry", "sortEvery"};
+    for (const auto& key : effectKeys(EffectHome::sphSchemes)) valid.push_back(key);   // read by the effects
+    d.allowOnly(valid);
     SphSchemes s = d.has("preset") ? fromPreset(d.choice("preset", {"fast", "balanced", "accurate"})) : SphSchemes{};
     const Dict in = d.has("preset") ? d.subOrEmpty("interaction") : d.sub("interaction");
     const auto schemeName = in.choiceOr("scheme", {"riemann", "weighted"}, s.scheme == SchemeType::riemann ? "riemann" : "weighted");
@@ -144,32 +149,7 @@ SphSchemes SphSchemes::parse(const Dict& d) {
     s.hOverDx = k.positiveOr("hOverDx", s.hOverDx);
     s.latticeCorrection = k.getOr<bool>("latticeCorrection", s.latticeCorrection);
 
-    const Dict f = d.subOrEmpty("densityFilter");
-    f.allowOnly({"type", "every"});
-    const auto filter = f.choiceOr("type", {"none", "instant", "incremental"},
-                                   s.filter == FilterType::instant ? "instant" : s.filter == FilterType::incremental ? "incremental" : "none");
-    s.filter = filter == "instant" ? FilterType::instant : filter == "incremental" ? FilterType::incremental
-                                                                                   : FilterType::none;
-    s.filterEvery = f.getOr<int>("every", s.filterEvery);
-    if (s.filterEvery < 1) f.fail("every", fmt::format("must be a positive number of steps, got {}", s.filterEvery));
-    s.freeSurfaceReinitialisation = d.getOr<bool>("freeSurfaceReinitialisation", false);
-    s.densitySummation = d.getOr<bool>("densitySummation", false);
     s.divergenceCorrection = d.getOr<bool>("divergenceCorrection", false);
-    if (d.has("transportVelocity")) {
-        const Dict tv = d.sub("transportVelocity");
-        tv.allowOnly({"coefficient"});
-        s.transportVelocity = tv.positiveOr("coefficient", 0.2);
-    }
-    if (d.has("particleCollisions")) {
-        const Dict pc = d.sub("particleCollisions");
-        pc.allowOnly({"distance", "restitution"});
-        s.collisionDistance = pc.positiveOr("distance", 0.5);
-        if (s.collisionDistance >= 1) pc.fail("distance", fmt::format("must be below 1 dx, got {}", s.collisionDistance));
-        s.restitution = pc.getOr<double>("restitution", 0.0);
-        if (s.restitution < 0 || s.restitution > 1) pc.fail("restitution", fmt::format("must lie in [0, 1], got {}", s.restitution));
-    }
-    if (s.densitySummation && s.freeSurfaceReinitialisation)
-        d.fail("densitySummation", "choose one of densitySummation (no free surface) and freeSurfaceReinitialisation");
 
     const Dict t = d.subOrEmpty("timeStepping");
     t.allowOnly({"scheme", "advectionCFL", "acousticCFL"});

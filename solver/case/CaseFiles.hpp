@@ -34,7 +34,6 @@ struct PhysicalProperties {
     std::vector<Wall> walls;
     std::array<bool, 3> periodic{false, false, false};
     std::optional<std::array<double, 3>> domainMin, domainMax;
-    std::vector<std::string> effects;   // extra effects named explicitly
 
     double soundSpeed() const { return c0 ? *c0 : 10.0 * *Umax; }
     EquationOfState equationOfState() const { return {eos, rho0, soundSpeed(), pBackground}; }
@@ -46,7 +45,6 @@ struct PhysicalProperties {
 
 // system/sphSchemes
 enum class SchemeType { riemann, weighted };
-enum class FilterType { none, instant, incremental };
 enum class GeometryMode { frozen, updated };
 
 struct SphSchemes {
@@ -58,14 +56,10 @@ struct SphSchemes {
     KernelType kernel = KernelType::wendlandC2;
     double hOverDx = 1.3;
     bool latticeCorrection = true;      // scale the kernel gradient to be exact on the initial lattice
-    FilterType filter = FilterType::none;
-    int filterEvery = 20;
-    bool freeSurfaceReinitialisation = false;
-    bool densitySummation = false;
+    // The preset's entries for effects at home in sphSchemes, as YAML ("densityFilter" -> "{ type: instant }"):
+    // each effect reads the case's entry over these (effects/Effect.hpp, EffectDict).
+    std::vector<std::pair<std::string, std::string>> presetEffects;
     bool divergenceCorrection = false;  // continuity with the corrected kernel gradient B_i grad W
-    double transportVelocity = 0;       // coefficient of the transport-velocity correction (0: off)
-    double collisionDistance = 0;       // particle collisions: pairs closer than this many dx collide (0: off)
-    double restitution = 0;             // particle collisions: the fraction of the approach speed they part with
     double advectionCFL = 0.25, acousticCFL = 0.6;
     bool dualCriteria = true;           // false: one acoustic step per advection step
     GeometryMode geometry = GeometryMode::frozen;

@@ -55,7 +55,7 @@ std::size_t Dict::lineOf(const std::string& key) const {
     if (node_.IsMap())
         for (const auto& kv : node_)
             if (kv.first.Scalar() == key) return kv.first.Mark().line + 1;
-    return node_.Mark().line + 1;
+    return line();
 }
 
 std::string Dict::where(const std::string& key) const {
@@ -67,9 +67,14 @@ void Dict::fail(const std::string& key, const std::string& message) const {
 }
 
 void Dict::failHere(const std::string& message) const {
-    const int line = node_.Mark().line >= 0 ? node_.Mark().line + 1 : 1;
     const std::string inside = path_.empty() ? "" : fmt::format(" in '{}'", path_);
-    throw CaseError(fmt::format("{}:{}: {}{}", file_, line, message, inside));
+    throw CaseError(fmt::format("{}:{}: {}{}", file_, line(), message, inside));
+}
+
+bool Dict::isMapAt(const std::string& key) const { return has(key) && node_[key].IsMap(); }
+
+Dict Dict::emptyAt(const std::string& key) const {
+    return Dict(YAML::Node(YAML::NodeType::Map), file_, keyPath(key), lineOf(key));
 }
 
 Dict Dict::sub(const std::string& key) const {
@@ -79,7 +84,7 @@ Dict Dict::sub(const std::string& key) const {
 }
 
 Dict Dict::subOrEmpty(const std::string& key) const {
-    if (!has(key)) return Dict(YAML::Node(YAML::NodeType::Map), file_, keyPath(key));
+    if (!has(key)) return emptyAt(key);
     return sub(key);
 }
 

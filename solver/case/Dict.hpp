@@ -22,6 +22,8 @@ public:
     bool has(const std::string& key) const;
     Dict sub(const std::string& key) const;                 // required sub-dictionary (a map)
     Dict subOrEmpty(const std::string& key) const;          // an absent key reads as an empty map
+    bool isMapAt(const std::string& key) const;             // the key is present and holds a dictionary
+    Dict emptyAt(const std::string& key) const;             // an empty dictionary that errors place at the key
     std::vector<std::string> keys() const;                  // the keys of a map, in file order
     using List = std::vector<Dict>;
     List list(const std::string& key) const;                // a list of dictionaries, as "- { ... }" lines
@@ -54,14 +56,16 @@ public:
     std::size_t lineOf(const std::string& key) const;
 
 private:
-    Dict(YAML::Node node, std::string file, std::string path) :
-        node_(std::move(node)), file_(std::move(file)), path_(std::move(path)) {}
+    Dict(YAML::Node node, std::string file, std::string path, std::size_t line = 1) :
+        node_(std::move(node)), file_(std::move(file)), path_(std::move(path)), fallbackLine_(line) {}
+    std::size_t line() const { return node_.Mark().line >= 0 ? static_cast<std::size_t>(node_.Mark().line) + 1 : fallbackLine_; }
     std::string keyPath(const std::string& key) const { return path_.empty() ? key : path_ + "." + key; }
     YAML::Node value(const std::string& key) const;
 
     YAML::Node node_;
     std::string file_;
     std::string path_;
+    std::size_t fallbackLine_;   // the line errors name for a dictionary made here, which has no place in the file
 };
 
 } // namespace sluice

@@ -102,7 +102,7 @@ Simulation<D>::Simulation(const CaseSetup& setup, Particles<D> particles, const 
     // Frozen geometry is exact for the whole advection step; updated geometry needs a skin that the particles
     // cannot cross within a step (dual criteria: |v| dt_ad <= 0.25 h, checked after every sub-step).
     neighbours_(grid, kernel_.support() + (setup.schemes.geometry == GeometryMode::updated ? 0.5 * kernel_.h() : 0.0)),
-    effects_(EffectRegistry::build<D>(setup)), time_(time), step_(step) {
+    effects_(buildEffects<D>(setup)), time_(time), step_(step) {
     skin_ = neighbours_.cutoff() - kernel_.support();
     accPrior_.assign(particles_.nFluid, Vec<D>::Zero());
     for (int k = 0; k < D; ++k) gravity_[k] = setup.physics.gravity[k];
@@ -258,22 +258,25 @@ template <int D> void Simulation<D>::cachePairGeometry() {
 }
 
 template <int D> void Simulation<D>::advance(double tStop) {
-    const double dtAd = std::min(advectionStepSize(), tStop - time_);
+    const StepContext step{time_, std::min(advectionStepSize(), tStop - time_)};
     refreshNeighbours();
-    for (auto& e : effects_) e->correctDensity(*this);
+    for (auto& e : effects_) e->filterDensity(*this, step);
     // The position corrections move particles by a small fraction of dx after the lists are built; the pairs
     // they bring into the support enter at the support's edge, where W' = 0, and are picked up next step.
-    for (auto& e : effects_) e->correctPosition(*this);
-    for (auto& e : effects_) e->correctVelocity(*this);
+    for (auto& e : effects_) e->shiftPositions(*this, step);
+    for (auto& e : effects_) e->collide(*this, step);
+    for (auto& e : effects_) e->applyWallStress(*this, step);
     freezeGeometry();
     forEach(particles_.nFluid, [&](std::size_t i) { accPrior_[i].setZero(); });
-    for (auto& e : effects_) e->addPriorAcceleration(*this);
+    for (auto& e : effects_) e->addBodyForce(*this, step);
+    for (auto& e : effects_) e->addViscousForce(*this, step);
 
-    const double tEnd = time_ + dtAd;
+    const double dtAd = step.dt, tEnd = time_ + dtAd;
     double t = time_;
     while (t < tEnd) {
         double dt = acousticStepSize();
         if (t + dt >= tEnd) dt = tEnd - t;
+        for (auto& e : effects_) e->subStep(*this, t, dt);
         acousticStep(dt);
         t = t + dt >= tEnd ? tEnd : t + dt;
         if (!stats_.finite) break;

@@ -8,7 +8,7 @@ namespace sluice {
 
 template <int D> class ArtificialViscosity : public Effect<D> {
 public:
-    explicit ArtificialViscosity(const CaseSetup& s) : alpha_(s.schemes.alpha) {}
+    ArtificialViscosity(const CaseSetup& s, const EffectDict&) : alpha_(s.schemes.alpha) {}
     std::string name() const override { return "artificialViscosity"; }
     std::string parameters() const override { return fmt::format("alpha = {} (in the weighted pair pressure)", alpha_); }
 
@@ -17,9 +17,10 @@ private:
 };
 
 namespace {
-const RegisterEffect<ArtificialViscosity> registered{
-    "artificialViscosity", "Monaghan's artificial viscosity (implied by interaction scheme weighted, alpha > 0)",
-    [](const CaseSetup& s) { return s.schemes.scheme == SchemeType::weighted && s.schemes.alpha > 0; }};
+const RegisterEffect<ArtificialViscosity> registered{{
+    .name = "artificialViscosity",
+    .description = "Monaghan's artificial viscosity (implied by interaction scheme weighted, alpha > 0)",
+    .implied = [](const CaseSetup& s) { return s.schemes.scheme == SchemeType::weighted && s.schemes.alpha > 0; }}};
 }
 
 } // namespace sluice

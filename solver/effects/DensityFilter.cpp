@@ -30,18 +30,22 @@ template <int D> std::pair<double, double> shepardSums(const Simulation<D>& sim,
 
 template <int D> class DensityFilter : public Effect<D> {
 public:
-    explicit DensityFilter(const CaseSetup& s) : type_(s.schemes.filter), every_(s.schemes.filterEvery) {}
+    DensityFilter(const CaseSetup&, const EffectDict& d) :
+        type_(d.choice("type", {"none", "instant", "incremental"})), every_(d.get<int>("every")) {
+        if (every_ < 1) d.fail("every", fmt::format("must be a positive number of steps, got {}", every_));
+    }
     std::string name() const override { return "densityFilter"; }
     std::string parameters() const override {
-        return fmt::format("{} every {} steps", type_ == FilterType::instant ? "instant (Shepard)" : "incremental", every_);
+        return fmt::format("{} every {} steps", type_ == "instant" ? "instant (Shepard)" : "incremental", every_);
     }
+    bool active() const override { return type_ != "none"; }
 
-    void correctDensity(Simulation<D>& sim) override {
+    void filterDensity(Simulation<D>& sim, const StepContext&) override {
         if (sim.step() % every_ != 0) return;
         auto& P = sim.mutableParticles();
         auto& filtered = sim.scratch();
         filtered.resize(P.nFluid);
-        const bool instant = type_ == FilterType::instant;
+        const bool instant = type_ == "instant";
         tbb::parallel_for(tbb::blocked_range<std::size_t>(0, P.nFluid), [&](const auto& range) {
             for (std::size_t i = range.begin(); i != range.end(); ++i) {
                 const auto [mass, volume] = shepardSums(sim, i);
@@ -53,7 +57,7 @@ public:
     }
 
 private:
-    FilterType type_;
+    std::string type_;
     int every_;
 };
 
@@ -61,9 +65,12 @@ template std::pair<double, double> shepardSums<2>(const Simulation<2>&, std::siz
 template std::pair<double, double> shepardSums<3>(const Simulation<3>&, std::size_t);
 
 namespace {
-const RegisterEffect<DensityFilter> registered{
-    "densityFilter", "instant (Shepard) or incremental density filter (implied by sphSchemes densityFilter)",
-    [](const CaseSetup& s) { return s.schemes.filter != FilterType::none; }};
+const RegisterEffect<DensityFilter> registered{{
+    .name = "densityFilter",
+    .description = "instant (Shepard) or incremental density filter every N advection steps, as nanoFluidX's",
+    .home = EffectHome::sphSchemes,
+    .keys = {{"type", "none", "none | instant | incremental"},
+             {"every", "20", "advection steps between filterings (nanoFluidX's RM_freq_rho_reinit)"}}}};
 }
 
 } // namespace sluice

@@ -1,13 +1,15 @@
 #pragma once
-// An effect is one physical term beyond the core pressure/continuity interaction. It is built only when the
-// case calls for it (named in constant/physicalProperties `effects`, or implied by the case), and registers
-// itself by name: adding one touches no central list. Effects act once per advection step, never per pair.
+// An effect is one physical term beyond the core pressure/continuity interaction, as an OpenFOAM fvModel or a
+// LAMMPS fix: it reads and checks its own dictionary, registers itself by name from its own source file
+// (RegisterEffect), and acts in named stages of the advection step, never per pair. It is built only when the
+// case names its dictionary or implies it (a fluid with nu > 0 implies viscosity, wall particles the walls).
 #include "case/CaseFiles.hpp"
+#include "core/Registry.hpp"
 
 #include <functional>
 #include <limits>
-#include <optional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -15,13 +17,27 @@ namespace sluice {
 
 template <int D> class Simulation;
 
-// Everything that decides which effects run.
+// Everything that decides which effects run: the case files as parsed and as read.
 struct CaseSetup {
     PhysicalProperties physics;
     SphSchemes schemes;
+    Dict physicsDict = Dict::parse("", "constant/physicalProperties");
+    Dict schemesDict = Dict::parse("", "system/sphSchemes");
+    std::filesystem::path caseDir = ".";  // where effects find the files their dictionaries name
     double dx = 0;              // particle spacing
     std::optional<double> acousticStep;   // controlDict deltaT: a fixed acoustic step instead of the CFL one
     bool hasWalls = false;
+
+    // Reads constant/physicalProperties and system/sphSchemes and checks every effect's dictionary.
+    static CaseSetup read(const std::filesystem::path& caseDir);
+    static CaseSetup parse(const Dict& physics, const Dict& schemes, const std::filesystem::path& caseDir = ".");
+};
+
+// The advection step that the stages belong to: it starts at `time` and is `dt` long (the step actually taken,
+// shortened to land on a write time).
+struct StepContext {
+    double time = 0;
+    double dt = 0;
 };
 
 template <int D> class Effect {
@@ -30,40 +46,90 @@ public:
     virtual std::string name() const = 0;
     virtual std::string parameters() const = 0;             // for the log, "nu = 1e-06 m2/s"
     virtual double maxAdvectionStep(const Simulation<D>&) const { return std::numeric_limits<double>::infinity(); }
-    // After the neighbour lists are refreshed, before the prior acceleration: filters, reinitialisation.
-    virtual void correctDensity(Simulation<D>&) {}
-    // After the density corrections: small position corrections (shifting), before the pair geometry is taken.
-    virtual void correctPosition(Simulation<D>&) {}
-    // After the position corrections: velocity corrections that act between pairs (collisions).
-    virtual void correctVelocity(Simulation<D>&) {}
-    // Adds the acceleration without pressure (gravity, viscous) to Simulation::priorAcceleration().
-    virtual void addPriorAcceleration(Simulation<D>&) {}
+    // False when its dictionary, once read, turns it off (a density filter of type none): it is then not built.
+    virtual bool active() const { return true; }
+
+    // The stages of an advection step, in the order the solver runs them (DESIGN.md section 4). Within a stage
+    // the effects commute, so their order there (by name) changes round-off only.
+    // 1. After the neighbour lists are refreshed: density filters and reinitialisation.
+    virtual void filterDensity(Simulation<D>&, const StepContext&) {}
+    // 2. Small position corrections (shifting), before the pair geometry is taken.
+    virtual void shiftPositions(Simulation<D>&, const StepContext&) {}
+    // 3. Velocity impulses between fluid pairs (collisions), from the velocities before any impulse.
+    virtual void collide(Simulation<D>&, const StepContext&) {}
+    // 4. Velocity impulses from the walls (wall functions), after the collisions have settled the pairs.
+    virtual void applyWallStress(Simulation<D>&, const StepContext&) {}
+    // 5. Body forces into Simulation::priorAcceleration() (gravity, a frame's acceleration).
+    virtual void addBodyForce(Simulation<D>&, const StepContext&) {}
+    // 6. Viscous forces into the prior acceleration, from the velocities after every impulse.
+    virtual void addViscousForce(Simulation<D>&, const StepContext&) {}
+    // 7. Every acoustic sub-step, at its start t, before the pair passes: the walls' kinematics.
+    virtual void subStep(Simulation<D>&, double /*t*/, double /*dt*/) {}
 };
 
-struct EffectType {
-    std::string name;
-    std::string description;
-    std::function<bool(const CaseSetup&)> implied;
-    std::function<std::unique_ptr<Effect<2>>(const CaseSetup&)> make2;
-    std::function<std::unique_ptr<Effect<3>>(const CaseSetup&)> make3;
+// One key of an effect's dictionary, with its default (empty: the key is required) and meaning.
+struct EffectKey {
+    std::string name, defaultValue, meaning;
 };
 
-class EffectRegistry {
+// Where an effect's dictionary lives: a key of system/sphSchemes (numerics), an entry of physicalProperties
+// `effects` (physics), or nowhere (implied by the case alone).
+enum class EffectHome { sphSchemes, physicalProperties, implied };
+
+// An effect's own dictionary: the case's entry, over the preset's (sphSchemes preset), over the keys' defaults.
+// Only the effect's keys are allowed.
+class EffectDict {
 public:
-    static std::vector<EffectType>& types();                // in registration order, sorted by name on listing
-    static const EffectType* find(const std::string& name);
-    static std::vector<std::string> names();                // sorted
-    // The effects a case calls for (PhysicalProperties::read has checked the names in `effects`).
-    template <int D> static std::vector<std::unique_ptr<Effect<D>>> build(const CaseSetup& setup);
+    EffectDict(Dict own, const std::vector<EffectKey>& keys, std::optional<Dict> preset = std::nullopt);
+    template <class T> T get(const std::string& key) const { return layer(key).template get<T>(key); }
+    double positive(const std::string& key) const { return layer(key).positive(key); }
+    std::string choice(const std::string& key, std::initializer_list<const char*> choices) const {
+        return layer(key).choice(key, choices);
+    }
+    [[noreturn]] void fail(const std::string& key, const std::string& message) const { own_.fail(key, message); }
+    const Dict& own() const { return own_; }
+
+private:
+    const Dict& layer(const std::string& key) const;
+    Dict own_;
+    std::optional<Dict> preset_;
+    Dict defaults_;
 };
 
-// `static const RegisterEffect<Gravity> registered{...}` in an effect's source file adds it to the registry.
+// Members with default initialisers, so that a registration names only what it sets.
+struct EffectType {
+    std::string name{};
+    std::string description{};
+    EffectHome home = EffectHome::implied;
+    std::string key{};                      // the key of its dictionary in its home (default: the name)
+    std::vector<EffectKey> keys{};
+    std::function<bool(const CaseSetup&)> implied{};   // runs without a dictionary in this case
+    std::function<std::unique_ptr<Effect<2>>(const CaseSetup&, const EffectDict&)> make2{};
+    std::function<std::unique_ptr<Effect<3>>(const CaseSetup&, const EffectDict&)> make3{};
+};
+
+using EffectRegistry = Registry<EffectType>;
+
+// The effects a case calls for, in name order; checks each one's dictionary. An effect may decline to run once it
+// has read its dictionary (Effect::active).
+template <int D> std::vector<std::unique_ptr<Effect<D>>> buildEffects(const CaseSetup& setup);
+// The keys of system/sphSchemes and of physicalProperties `effects` that effects own.
+std::vector<std::string> effectKeys(EffectHome home);
+// `sluice -listEffects`: every effect, where its dictionary lives, its keys with their defaults.
+std::string effectListing();
+
+// `static const RegisterEffect<Gravity> registered{{.name = ..., ...}}` in an effect's source file adds it.
 template <template <int> class E> struct RegisterEffect {
-    RegisterEffect(std::string name, std::string description, std::function<bool(const CaseSetup&)> implied) {
-        EffectRegistry::types().push_back(
-            {std::move(name), std::move(description), std::move(implied),
-             [](const CaseSetup& s) -> std::unique_ptr<Effect<2>> { return std::make_unique<E<2>>(s); },
-             [](const CaseSetup& s) -> std::unique_ptr<Effect<3>> { return std::make_unique<E<3>>(s); }});
+    explicit RegisterEffect(EffectType type) {
+        if (type.key.empty()) type.key = type.name;
+        if (!type.implied) type.implied = [](const CaseSetup&) { return false; };
+        type.make2 = [](const CaseSetup& s, const EffectDict& d) -> std::unique_ptr<Effect<2>> {
+            return std::make_unique<E<2>>(s, d);
+        };
+        type.make3 = [](const CaseSetup& s, const EffectDict& d) -> std::unique_ptr<Effect<3>> {
+            return std::make_unique<E<3>>(s, d);
+        };
+        EffectRegistry::add(std::move(type));
     }
 };
 

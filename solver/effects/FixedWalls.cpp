@@ -10,7 +10,7 @@ namespace sluice {
 
 template <int D> class FixedWalls : public Effect<D> {
 public:
-    explicit FixedWalls(const CaseSetup& s) : walls_(s.physics.walls) {}
+    FixedWalls(const CaseSetup& s, const EffectDict&) : walls_(s.physics.walls) {}
     std::string name() const override { return "fixedWalls"; }
     std::string parameters() const override {
         std::vector<std::string> items;
@@ -27,8 +27,10 @@ private:
 };
 
 namespace {
-const RegisterEffect<FixedWalls> registered{"fixedWalls", "wall particles that stay in place, at rest or sliding along their surface (implied by wall particles)",
-                                            [](const CaseSetup& s) { return s.hasWalls; }};
+const RegisterEffect<FixedWalls> registered{{
+    .name = "fixedWalls",
+    .description = "wall particles that stay in place, at rest or sliding along their surface (implied by wall particles)",
+    .implied = [](const CaseSetup& s) { return s.hasWalls; }}};
 }
 
 } // namespace sluice

@@ -21,17 +21,22 @@ constexpr double surfaceKernelSum = 0.95;
 
 template <int D, bool FreeSurface> class DensityReinitialisation : public Effect<D> {
 public:
-    explicit DensityReinitialisation(const CaseSetup& s) : rho0_(s.physics.rho0), summation_(s) {}
+    DensityReinitialisation(const CaseSetup& s, const EffectDict& d) : rho0_(s.physics.rho0) {
+        if (FreeSurface && s.schemesDict.has("densitySummation") && s.schemesDict.getOr<bool>("densitySummation", true))
+            d.fail("freeSurfaceReinitialisation",
+                   "choose one of densitySummation (no free surface) and freeSurfaceReinitialisation");
+    }
     std::string name() const override { return FreeSurface ? "freeSurfaceReinitialisation" : "densitySummation"; }
     std::string parameters() const override { return "every advection step"; }
 
-    void correctDensity(Simulation<D>& sim) override {
+    void filterDensity(Simulation<D>& sim, const StepContext&) override {
+        const SummationDensity<D> summation(sim.setup());   // needs the spacing, known once the particles are read
         auto& P = sim.mutableParticles();
         auto& next = sim.scratch();
         next.resize(P.nFluid);
         tbb::parallel_for(tbb::blocked_range<std::size_t>(0, P.nFluid), [&](const auto& range) {
             for (std::size_t i = range.begin(); i != range.end(); ++i) {
-                const double rhoSum = summation_(sim, i), rhoStar = P.rho[i];
+                const double rhoSum = summation(sim, i), rhoStar = P.rho[i];
                 if constexpr (FreeSurface) {
                     next[i] = rhoSum + std::max(0.0, rhoStar - rhoSum) * rho0_ / rhoStar;
                     if (rhoSum < surfaceKernelSum * rho0_) next[i] = std::max(next[i], rho0_);
@@ -46,21 +51,20 @@ public:
 
 private:
     double rho0_;
-    SummationDensity<D> summation_;
 };
 
 template <int D> using FreeSurfaceReinitialisation = DensityReinitialisation<D, true>;
 template <int D> using DensitySummation = DensityReinitialisation<D, false>;
 
 namespace {
-const RegisterEffect<FreeSurfaceReinitialisation> freeSurface{
-    "freeSurfaceReinitialisation",
-    "Zhang's free-surface density reinitialisation (sphSchemes freeSurfaceReinitialisation: true)",
-    [](const CaseSetup& s) { return s.schemes.freeSurfaceReinitialisation; }};
-const RegisterEffect<DensitySummation> internal{
-    "densitySummation", "summation density every advection step, for flows without free surface (sphSchemes "
-                        "densitySummation: true)",
-    [](const CaseSetup& s) { return s.schemes.densitySummation; }};
+const RegisterEffect<FreeSurfaceReinitialisation> freeSurface{{
+    .name = "freeSurfaceReinitialisation",
+    .description = "Zhang's free-surface density reinitialisation every advection step (freeSurfaceReinitialisation: true)",
+    .home = EffectHome::sphSchemes}};
+const RegisterEffect<DensitySummation> internal{{
+    .name = "densitySummation",
+    .description = "summation density every advection step, for flows without free surface (densitySummation: true)",
+    .home = EffectHome::sphSchemes}};
 }
 
 } // namespace sluice

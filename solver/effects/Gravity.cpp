@@ -7,12 +7,12 @@ namespace sluice {
 
 template <int D> class Gravity : public Effect<D> {
 public:
-    explicit Gravity(const CaseSetup& s) {
+    Gravity(const CaseSetup& s, const EffectDict&) {
         for (int k = 0; k < D; ++k) g_[k] = s.physics.gravity[k];
     }
     std::string name() const override { return "gravity"; }
     std::string parameters() const override { return fmt::format("g = [{}] m/s2", fmt::join(g_, ", ")); }
-    void addPriorAcceleration(Simulation<D>& sim) override {
+    void addBodyForce(Simulation<D>& sim, const StepContext&) override {
         for (auto& a : sim.priorAcceleration()) a += g_;
     }
 
@@ -21,10 +21,10 @@ private:
 };
 
 namespace {
-const RegisterEffect<Gravity> registered{"gravity", "uniform body force (implied by a non-zero gravity)",
-                                         [](const CaseSetup& s) {
-                                             return s.physics.gravity != std::array<double, 3>{0, 0, 0};
-                                         }};
+const RegisterEffect<Gravity> registered{{
+    .name = "gravity",
+    .description = "uniform body force (implied by a non-zero physicalProperties gravity)",
+    .implied = [](const CaseSetup& s) { return s.physics.gravity != std::array<double, 3>{0, 0, 0}; }}};
 }
 
 } // namespace sluice

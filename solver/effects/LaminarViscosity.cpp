@@ -12,7 +12,7 @@ namespace sluice {
 
 template <int D> class LaminarViscosity : public Effect<D> {
 public:
-    explicit LaminarViscosity(const CaseSetup& s) : nu_(s.physics.nu), mu_(s.physics.rho0 * s.physics.nu) {
+    LaminarViscosity(const CaseSetup& s, const EffectDict&) : nu_(s.physics.nu), mu_(s.physics.rho0 * s.physics.nu) {
         for (const auto& w : s.physics.walls) noSlip_.push_back(w.noSlip);
     }
     std::string name() const override { return "laminarViscosity"; }
@@ -23,7 +23,7 @@ public:
         return sim.setup().schemes.advectionCFL * h * h / nu_;
     }
 
-    void addPriorAcceleration(Simulation<D>& sim) override {
+    void addViscousForce(Simulation<D>& sim, const StepContext&) override {
         const auto& P = sim.particles();
         const auto& ns = sim.neighbours();
         const auto& W = sim.kernel();
@@ -52,8 +52,10 @@ private:
 };
 
 namespace {
-const RegisterEffect<LaminarViscosity> registered{"laminarViscosity", "Morris' laminar viscosity (implied by nu > 0)",
-                                                  [](const CaseSetup& s) { return s.physics.nu > 0; }};
+const RegisterEffect<LaminarViscosity> registered{{
+    .name = "laminarViscosity",
+    .description = "Morris' laminar viscosity (implied by a fluid's nu > 0)",
+    .implied = [](const CaseSetup& s) { return s.physics.nu > 0; }}};
 }
 
 } // namespace sluice

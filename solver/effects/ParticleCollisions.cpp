@@ -19,17 +19,20 @@ namespace sluice {
 
 template <int D> class ParticleCollisions : public Effect<D> {
 public:
-    explicit ParticleCollisions(const CaseSetup& s) :
-        distance_(s.schemes.collisionDistance), restitution_(s.schemes.restitution), dx_(s.dx) {}
+    ParticleCollisions(const CaseSetup&, const EffectDict& d) :
+        distance_(d.positive("distance")), restitution_(d.get<double>("restitution")) {
+        if (distance_ >= 1) d.fail("distance", fmt::format("must be below 1 dx, got {}", distance_));
+        if (restitution_ < 0 || restitution_ > 1) d.fail("restitution", fmt::format("must lie in [0, 1], got {}", restitution_));
+    }
     std::string name() const override { return "particleCollisions"; }
     std::string parameters() const override {
         return fmt::format("pairs closer than {} dx, restitution {}", distance_, restitution_);
     }
 
-    void correctVelocity(Simulation<D>& sim) override {
+    void collide(Simulation<D>& sim, const StepContext& step) override {
         auto& P = sim.mutableParticles();
         const auto& ns = sim.neighbours();
-        const double reach = distance_ * dx_, dt = sim.advectionStepSize();
+        const double reach = distance_ * sim.setup().dx, dt = step.dt;
         impulse_.resize(P.nFluid);
         // Every pair's impulse from the velocities before any collision, so that i and j see the same one.
         tbb::parallel_for(tbb::blocked_range<std::size_t>(0, P.nFluid), [&](const auto& range) {
@@ -55,15 +58,17 @@ public:
     }
 
 private:
-    double distance_, restitution_, dx_;
+    double distance_, restitution_;
     std::vector<Vec<D>> impulse_;
 };
 
 namespace {
-const RegisterEffect<ParticleCollisions> registered{
-    "particleCollisions", "pairs closer than a fraction of dx collide instead of clumping (sphSchemes "
-                          "particleCollisions: { distance: 0.5, restitution: 0 })",
-    [](const CaseSetup& s) { return s.schemes.collisionDistance > 0; }};
+const RegisterEffect<ParticleCollisions> registered{{
+    .name = "particleCollisions",
+    .description = "pairs that would come closer than a fraction of dx collide instead of clumping (Kruisbrink 2018)",
+    .home = EffectHome::sphSchemes,
+    .keys = {{"distance", "0.5", "collision distance, in dx (below 1)"},
+             {"restitution", "0", "fraction of the approach speed the pair parts with, in [0, 1]"}}}};
 }
 
 } // namespace sluice

@@ -8,7 +8,7 @@ namespace sluice {
 
 template <int D> class Periodic : public Effect<D> {
 public:
-    explicit Periodic(const CaseSetup& s) {
+    Periodic(const CaseSetup& s, const EffectDict&) {
         for (int k = 0; k < D; ++k)
             if (s.physics.periodic[k])
                 axes_.push_back(fmt::format("{} in [{}, {}]", "xyz"[k], (*s.physics.domainMin)[k], (*s.physics.domainMax)[k]));
@@ -21,10 +21,10 @@ private:
 };
 
 namespace {
-const RegisterEffect<Periodic> registered{"periodic", "periodic boundaries on the axes listed in 'periodic'",
-                                          [](const CaseSetup& s) {
-                                              return s.physics.periodic[0] || s.physics.periodic[1] || s.physics.periodic[2];
-                                          }};
+const RegisterEffect<Periodic> registered{{
+    .name = "periodic",
+    .description = "periodic boundaries on the axes listed in physicalProperties 'periodic'",
+    .implied = [](const CaseSetup& s) { return s.physics.periodic[0] || s.physics.periodic[1] || s.physics.periodic[2]; }}};
 }
 
 } // namespace sluice

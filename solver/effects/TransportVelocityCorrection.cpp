@@ -14,11 +14,11 @@ namespace sluice {
 
 template <int D> class TransportVelocityCorrection : public Effect<D> {
 public:
-    explicit TransportVelocityCorrection(const CaseSetup& s) : coefficient_(s.schemes.transportVelocity) {}
+    TransportVelocityCorrection(const CaseSetup&, const EffectDict& d) : coefficient_(d.positive("coefficient")) {}
     std::string name() const override { return "transportVelocityCorrection"; }
     std::string parameters() const override { return fmt::format("coefficient = {}", coefficient_); }
 
-    void correctPosition(Simulation<D>& sim) override {
+    void shiftPositions(Simulation<D>& sim, const StepContext&) override {
         auto& P = sim.mutableParticles();
         const auto& ns = sim.neighbours();
         const auto& W = sim.kernel();
@@ -46,10 +46,12 @@ private:
 };
 
 namespace {
-const RegisterEffect<TransportVelocityCorrection> registered{
-    "transportVelocityCorrection", "position shift away from crowded neighbours, for enclosed flows (sphSchemes "
-                                   "transportVelocity: { coefficient: C })",
-    [](const CaseSetup& s) { return s.schemes.transportVelocity > 0; }};
+const RegisterEffect<TransportVelocityCorrection> registered{{
+    .name = "transportVelocityCorrection",
+    .description = "position shift away from crowded neighbours once per advection step, for enclosed flows",
+    .home = EffectHome::sphSchemes,
+    .key = "transportVelocity",
+    .keys = {{"coefficient", "0.2", "C in dr_i = -C h^2 sum_j 2 V_j grad W_ij"}}}};
 }
 
 } // namespace sluice

@@ -22,7 +22,7 @@ namespace sluice {
 
 template <int D> class WallFriction : public Effect<D> {
 public:
-    explicit WallFriction(const CaseSetup& s) : nu_(s.physics.nu), dx_(s.dx) {
+    WallFriction(const CaseSetup& s, const EffectDict&) : nu_(s.physics.nu) {
         for (const auto& w : s.physics.walls) {
             friction_.push_back(w.logLawFriction);
             if (w.logLawFriction) names_.push_back(w.name);
@@ -33,11 +33,11 @@ public:
         return fmt::format("law of the wall (Spalding), smooth, nu = {} m2/s, on {}", nu_, fmt::join(names_, ", "));
     }
 
-    void correctVelocity(Simulation<D>& sim) override {
+    void applyWallStress(Simulation<D>& sim, const StepContext& step) override {
         auto& P = sim.mutableParticles();
         const auto& ns = sim.neighbours();
         const auto& W = sim.kernel();
-        const double dt = sim.advectionStepSize();
+        const double dt = step.dt, dx = sim.setup().dx;
         // Each particle's impulse needs only its own velocity and the walls': updated in place.
         tbb::parallel_for(tbb::blocked_range<std::size_t>(0, P.nFluid), [&](const auto& range) {
             for (std::size_t i = range.begin(); i != range.end(); ++i) {
@@ -58,7 +58,7 @@ public:
                 for (std::size_t k = ns.wallBegin(i); k < ns.rowEnd(i); ++k) {
                     const std::uint32_t j = ns.neighbours()[k];
                     if (!friction_[P.body[j]]) continue;
-                    const double height = ns.box().separation(P.pos[i], P.pos[j]).dot(n) - 0.5 * dx_;
+                    const double height = ns.box().separation(P.pos[i], P.pos[j]).dot(n) - 0.5 * dx;
                     if (height < y) y = height, vw = P.vel[j];
                 }
                 const Vec<D> relative = P.vel[i] - vw;
@@ -68,7 +68,7 @@ public:
                 // y is exact on a flat wall. In a corner n is the bisector and y comes out short (0.21 dx for the
                 // corner particle), and a particle pressed into the wall has y < 0: both are held at dx/4. There,
                 // too, |s| exceeds a flat wall's, and the impulse is held to U: it stops i, never reverses it.
-                const double uTau = lawOfTheWall::frictionVelocity(U, std::max(y, 0.25 * dx_), nu_);
+                const double uTau = lawOfTheWall::frictionVelocity(U, std::max(y, 0.25 * dx), nu_);
                 const double dv = std::min(2 * surface * uTau * uTau * dt, U);
                 P.vel[i] -= (dv / U) * along;
             }
@@ -76,19 +76,20 @@ public:
     }
 
 private:
-    double nu_, dx_;
+    double nu_;
     std::vector<bool> friction_;
     std::vector<std::string> names_;
 };
 
 namespace {
-const RegisterEffect<WallFriction> registered{
-    "wallFriction", "the shear stress of smooth walls by the law of the wall (implied by a wall's 'friction: logLaw')",
-    [](const CaseSetup& s) {
+const RegisterEffect<WallFriction> registered{{
+    .name = "wallFriction",
+    .description = "the shear stress of smooth walls by the law of the wall (implied by a wall's 'friction: logLaw')",
+    .implied = [](const CaseSetup& s) {
         for (const auto& w : s.physics.walls)
             if (w.logLawFriction) return true;
         return false;
-    }};
+    }}};
 }
 
 } // namespace sluice

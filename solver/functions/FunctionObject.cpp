@@ -70,29 +70,16 @@ CsvFile& FunctionObject<D>::csv(const std::string& file, const std::string& head
     return csv_;
 }
 
-std::vector<FunctionType>& FunctionRegistry::types() {
-    static std::vector<FunctionType> all;
-    return all;
+template <> std::vector<FunctionType>& Registry<FunctionType>::all() {
+    static std::vector<FunctionType> types;
+    return types;
 }
 
-const FunctionType* FunctionRegistry::find(const std::string& type) {
-    for (const auto& t : types())
-        if (t.name == type) return &t;
-    return nullptr;
-}
-
-std::vector<std::string> FunctionRegistry::names() {
-    std::vector<std::string> out;
-    for (const auto& t : types()) out.push_back(t.name);
-    std::sort(out.begin(), out.end());
-    return out;
-}
-
-template <int D>
-std::unique_ptr<FunctionObject<D>> FunctionRegistry::make(const Dict& entry, const FunctionContext& context) {
+template <int D> std::unique_ptr<FunctionObject<D>> makeFunction(const Dict& entry, const FunctionContext& context) {
     const auto type = entry.get<std::string>("type");
-    const FunctionType* t = find(type);
-    if (!t) entry.fail("type", fmt::format("unknown type '{}'; valid types: {}", type, fmt::join(names(), ", ")));
+    const FunctionType* t = FunctionRegistry::find(type);
+    if (!t) entry.fail("type", fmt::format("unknown type '{}'; valid types: {}", type,
+                                           fmt::join(FunctionRegistry::names(), ", ")));
     if constexpr (D == 2) return t->make2(entry, context);
     else return t->make3(entry, context);
 }
@@ -135,8 +122,8 @@ template class Snapshot<2>;
 template class Snapshot<3>;
 template class FunctionObject<2>;
 template class FunctionObject<3>;
-template std::unique_ptr<FunctionObject<2>> FunctionRegistry::make<2>(const Dict&, const FunctionContext&);
-template std::unique_ptr<FunctionObject<3>> FunctionRegistry::make<3>(const Dict&, const FunctionContext&);
+template std::unique_ptr<FunctionObject<2>> makeFunction<2>(const Dict&, const FunctionContext&);
+template std::unique_ptr<FunctionObject<3>> makeFunction<3>(const Dict&, const FunctionContext&);
 template std::string pointText<2>(const Vec<2>&);
 template std::string pointText<3>(const Vec<3>&);
 template std::vector<Vec<2>> readPoints<2>(const Dict&, const std::string&);

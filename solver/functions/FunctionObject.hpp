@@ -5,6 +5,7 @@
 // postProcessing/<name>/<startTime>/, so the run and the post-processing write the same files. A type registers
 // itself by name in its own source file (RegisterFunction), as effects do.
 #include "case/Dict.hpp"
+#include "core/Registry.hpp"
 #include "effects/Effect.hpp"
 #include "functions/CsvFile.hpp"
 #include "kernels/Kernel.hpp"
@@ -102,19 +103,14 @@ struct FunctionType {
     std::function<std::unique_ptr<FunctionObject<3>>(const Dict&, const FunctionContext&)> make3;
 };
 
-class FunctionRegistry {
-public:
-    static std::vector<FunctionType>& types();
-    static const FunctionType* find(const std::string& type);
-    static std::vector<std::string> names();      // sorted
-    // Builds the function of an entry whose `type` names a registered type (ControlDict::parse checked it).
-    template <int D>
-    static std::unique_ptr<FunctionObject<D>> make(const Dict& entry, const FunctionContext& context);
-};
+using FunctionRegistry = Registry<FunctionType>;
+
+// Builds the function of an entry whose `type` names a registered type (ControlDict::parse checked it).
+template <int D> std::unique_ptr<FunctionObject<D>> makeFunction(const Dict& entry, const FunctionContext& context);
 
 template <template <int> class F> struct RegisterFunction {
     RegisterFunction(std::string name, std::string description, bool needsParameters) {
-        FunctionRegistry::types().push_back(
+        FunctionRegistry::add(
             {std::move(name), std::move(description), needsParameters,
              [](const Dict& e, const FunctionContext& c) -> std::unique_ptr<FunctionObject<2>> {
                  return std::make_unique<F<2>>(e, c);

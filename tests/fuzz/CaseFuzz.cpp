@@ -1,6 +1,7 @@
 #include "CaseFuzz.hpp"
 
 #include "case/CaseFiles.hpp"
+#include "effects/Effect.hpp"
 #include "functions/FunctionObject.hpp"
 
 #include <fmt/format.h>
@@ -73,7 +74,7 @@ Outcome runOne(const std::string& text, int target, std::string* message) {
                     CaseSetup setup;
                     setup.physics.dimension = D;
                     setup.physics.gravity[D - 1] = -9.81;
-                    (void)FunctionRegistry::make<D>(entry, {name, "fuzz", "0", &setup});
+                    (void)makeFunction<D>(entry, {name, "fuzz", "0", &setup});
                 };
                 try {
                     check(std::integral_constant<int, 2>());
@@ -83,9 +84,15 @@ Outcome runOne(const std::string& text, int target, std::string* message) {
             }
             break;
         }
-        case sphSchemes: SphSchemes::parse(d); break;
+        // The effects read their own entries as the case is set up: the schemes are fuzzed with a valid
+        // physicalProperties, physicalProperties with valid schemes. No case directory: a table file is not read.
+        case sphSchemes:
+            CaseSetup::parse(Dict::parse("dimension: 2\nfluids: { water: { rho0: 1000, eos: { type: linear, c0: 20 } } }",
+                                         "constant/physicalProperties"), d, "fuzz-no-case");
+            break;
         case physicalProperties: {
-            const PhysicalProperties pp = PhysicalProperties::parse(d);
+            const PhysicalProperties pp =
+                CaseSetup::parse(d, Dict::parse("interaction: { scheme: riemann }", "system/sphSchemes"), "fuzz-no-case").physics;
             const auto eos = pp.equationOfState();     // needs c0 or Umax, which the reader checked
             (void)eos.pressure(pp.rho0);
             (void)pp.referenceSpeed();

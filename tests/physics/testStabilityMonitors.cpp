@@ -61,7 +61,9 @@ TEST(StabilityMonitors, ANonFiniteVelocityIsFoundAndNamed) {
     c.generate<2>();
     auto start = c.read<2>("0");
     start.particles.vel[17].x() = std::numeric_limits<double>::quiet_NaN();
-    const CaseSetup setup{PhysicalProperties::read(c.dir()), SphSchemes::read(c.dir()), start.info.spacing, {}, true};
+    CaseSetup setup = CaseSetup::read(c.dir());
+    setup.dx = start.info.spacing;
+    setup.hasWalls = true;
     const Box<2> grid = caseGrid(setup.physics, start.particles, 2 * setup.schemes.hOverDx * setup.dx);
     Simulation<2> sim(setup, start.particles, grid, 0.0, 0);
     EXPECT_FALSE(sim.statistics().finite);

@@ -8,6 +8,7 @@
 // evaluated independently here, by brute force over all particles.
 #include "core/Simulation.hpp"
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -30,7 +31,6 @@ CaseSetup makeSetup(double dx, KernelType kernel, double hOverDx) {
     s.physics.gravity = {0, 0, 0};
     s.schemes.kernel = kernel;
     s.schemes.hOverDx = hOverDx;
-    s.schemes.filterEvery = 1;
     s.dx = dx;
     return s;
 }
@@ -49,12 +49,12 @@ Effect<2>& effectNamed(const Simulation<2>& sim, const std::string& name) {
 }
 
 // Runs the correction the way Simulation::advance does: refresh the lists (this also reorders by cell), then
-// correctDensity. Returns rho by particle id.
+// filterDensity. Returns rho by particle id.
 std::map<std::int64_t, double> corrected(const CaseSetup& setup, const Particles<2>& particles, const Box<2>& grid,
                                          const std::string& effect) {
     Simulation<2> sim(setup, particles, grid, 0.0, 0);
     sim.refreshNeighbours();
-    effectNamed(sim, effect).correctDensity(sim);
+    effectNamed(sim, effect).filterDensity(sim, {});
     const auto& P = sim.particles();
     std::map<std::int64_t, double> rho;
     for (std::size_t i = 0; i < P.nFluid; ++i) rho[P.id[i]] = P.rho[i];
@@ -104,7 +104,7 @@ constexpr double roundoff = 1e-12;
 TEST(DensityFilter, InstantShepardGivesRho0OnAPerfectLattice) {
     const double dx = 0.05;
     CaseSetup s = makeSetup(dx, KernelType::wendlandC2, 1.3);
-    s.schemes.filter = FilterType::instant;
+    s.schemesDict = Dict::parse("densityFilter: { type: instant, every: 1 }", "system/sphSchemes");
     Box<2> grid = unitBox();
     makePeriodic(s, grid, {true, true});
     // The kernel-sum error (1 + eps) appears in both sums and cancels in the ratio: only rounding is left.
@@ -116,7 +116,7 @@ TEST(DensityFilter, InstantShepardKeepsAUniformDensity) {
     // A uniform density other than rho0 is left alone: the volumes carry it and the ratio returns it.
     const double dx = 0.05, rho = 1.013 * rho0;
     CaseSetup s = makeSetup(dx, KernelType::wendlandC2, 1.3);
-    s.schemes.filter = FilterType::instant;
+    s.schemesDict = Dict::parse("densityFilter: { type: instant, every: 1 }", "system/sphSchemes");
     Box<2> grid = unitBox();
     makePeriodic(s, grid, {true, true});
     for (const auto& [id, r] : corrected(s, lattice(20, 20, dx, rho), grid, "densityFilter"))
@@ -129,7 +129,7 @@ TEST(DensityFilter, IncrementalOnALatticeWithKernelSumAboveOne) {
     // from the lattice here, so the check is exact up to rounding.
     const double dx = 0.05;
     CaseSetup s = makeSetup(dx, KernelType::wendlandC2, 1.3);
-    s.schemes.filter = FilterType::incremental;
+    s.schemesDict = Dict::parse("densityFilter: { type: incremental, every: 1 }", "system/sphSchemes");
     Box<2> grid = unitBox();
     makePeriodic(s, grid, {true, true});
     const double sum = latticeKernelSum(Kernel(KernelType::wendlandC2, 2, 1.3 * dx), dx);
@@ -142,7 +142,7 @@ TEST(DensityFilter, IncrementalGivesRho0OnALatticeWithKernelSumBelowOne) {
     // Cubic spline at h = 1.3 dx: the kernel-sum is 1 - 5e-5 < 1, so the sum is normalised and rho0 comes back.
     const double dx = 0.05;
     CaseSetup s = makeSetup(dx, KernelType::cubicSpline, 1.3);
-    s.schemes.filter = FilterType::incremental;
+    s.schemesDict = Dict::parse("densityFilter: { type: incremental, every: 1 }", "system/sphSchemes");
     Box<2> grid = unitBox();
     makePeriodic(s, grid, {true, true});
     ASSERT_LT(latticeKernelSum(Kernel(KernelType::cubicSpline, 2, 1.3 * dx), dx), 1.0);
@@ -187,9 +187,9 @@ std::pair<double, double> sums(const Particles<2>& P, const Kernel& W, std::size
     return {mass, volume};
 }
 
-CaseSetup handMadeSetup(double dx, FilterType filter) {
+CaseSetup handMadeSetup(double dx, const std::string& filter, int every = 1) {
     CaseSetup s = makeSetup(dx, KernelType::wendlandC2, 1.3);
-    s.schemes.filter = filter;
+    s.schemesDict = Dict::parse(fmt::format("densityFilter: {{ type: {}, every: {} }}", filter, every), "system/sphSchemes");
     s.hasWalls = true;
     s.physics.walls = {{"floor", true}};
     return s;
@@ -208,7 +208,7 @@ TEST(DensityFilter, InstantMatchesTheShepardFormulaByHand) {
     const double dx = 0.1;
     const Particles<2> P = handMadeCluster(dx);
     const Kernel W(KernelType::wendlandC2, 2, 1.3 * dx);
-    const auto rho = corrected(handMadeSetup(dx, FilterType::instant), P, handMadeBox(), "densityFilter");
+    const auto rho = corrected(handMadeSetup(dx, "instant"), P, handMadeBox(), "densityFilter");
     ASSERT_EQ(rho.size(), P.nFluid);
     for (std::size_t i = 0; i < P.nFluid; ++i) {
         const auto [mass, volume] = sums(P, W, i);
@@ -222,7 +222,7 @@ TEST(DensityFilter, IncrementalMatchesTheFormulaByHand) {
     const double dx = 0.1;
     const Particles<2> P = handMadeCluster(dx);
     const Kernel W(KernelType::wendlandC2, 2, 1.3 * dx);
-    const auto rho = corrected(handMadeSetup(dx, FilterType::incremental), P, handMadeBox(), "densityFilter");
+    const auto rho = corrected(handMadeSetup(dx, "incremental"), P, handMadeBox(), "densityFilter");
     ASSERT_EQ(rho.size(), P.nFluid);
     int above = 0, below = 0;
     for (std::size_t i = 0; i < P.nFluid; ++i) {
@@ -239,12 +239,11 @@ TEST(DensityFilter, IncrementalMatchesTheFormulaByHand) {
 TEST(DensityFilter, FilterRunsOnlyEveryNthStep) {
     // filterEvery = 2 and step 1: the filter must leave the density alone.
     const double dx = 0.1;
-    CaseSetup s = handMadeSetup(dx, FilterType::instant);
-    s.schemes.filterEvery = 2;
+    CaseSetup s = handMadeSetup(dx, "instant", 2);
     const Particles<2> P = handMadeCluster(dx);
     Simulation<2> sim(s, P, handMadeBox(), 0.0, 1);
     sim.refreshNeighbours();
-    effectNamed(sim, "densityFilter").correctDensity(sim);
+    effectNamed(sim, "densityFilter").filterDensity(sim, {});
     for (std::size_t i = 0; i < sim.particles().nFluid; ++i) {
         const auto id = static_cast<std::size_t>(sim.particles().id[i]);
         EXPECT_EQ(sim.particles().rho[i], P.rho[id]) << "particle " << id;
@@ -265,7 +264,7 @@ double reinitialised(double rhoSum, double rhoStar) {
 
 CaseSetup reinitialisationSetup(double dx) {
     CaseSetup s = makeSetup(dx, KernelType::wendlandC2, 1.3);
-    s.schemes.freeSurfaceReinitialisation = true;
+    s.schemesDict = Dict::parse("freeSurfaceReinitialisation: true", "system/sphSchemes");
     return s;
 }
 

@@ -2,6 +2,7 @@
 // what was expected (the valid keys, types or range). Dictionary-level errors go through Dict::parse; the case
 // readers read real files from a temporary case directory.
 #include "case/CaseFiles.hpp"
+#include "effects/Effect.hpp"
 
 #include <gtest/gtest.h>
 
@@ -32,6 +33,12 @@ std::string errorOf(const std::function<void()>& f) {
 
 Dict parsed(const std::string& text) { return Dict::parse(text, "system/sphSchemes"); }
 
+// A valid fluid block, to which each physicalProperties test adds one mistake.
+const std::string water = "fluids:\n"
+                          "  water:\n"
+                          "    rho0: 1000\n"
+                          "    eos: { type: linear, c0: 20 }\n";
+
 // A fresh case directory under the system's temporary directory, removed afterwards.
 class CaseDirectory : public ::testing::Test {
 protected:
@@ -51,9 +58,17 @@ protected:
         out << text;
         ASSERT_TRUE(out.good()) << "cannot write " << (dir_ / file);
     }
+    // The effects at home in sphSchemes read their entries with the case: the schemes are checked with it.
     std::string schemesError(const std::string& text) const {
         write("system/sphSchemes", text);
-        return errorOf([&] { SphSchemes::read(dir_); });
+        write("constant/physicalProperties", "dimension: 2\n" + water);
+        return errorOf([&] { CaseSetup::read(dir_); });
+    }
+    // The first line of the effects' log in a 2-D case, or "none".
+    std::string effectLine(const std::string& name) const {
+        for (const auto& e : buildEffects<2>(CaseSetup::read(dir_)))
+            if (e->name() == name) return e->parameters();
+        return "none";
     }
     std::string controlError(const std::string& text) const {
         write("system/controlDict", text);
@@ -66,12 +81,6 @@ protected:
 
     fs::path dir_;
 };
-
-// A valid fluid block, to which each physicalProperties test adds one mistake.
-const std::string water = "fluids:\n"
-                          "  water:\n"
-                          "    rho0: 1000\n"
-                          "    eos: { type: linear, c0: 20 }\n";
 
 } // namespace
 
@@ -217,9 +226,9 @@ TEST_F(CaseDirectory, SphSchemesErrors) {
     EXPECT_EQ(schemesError(""), "system/sphSchemes:1: missing key 'interaction'");
     // The full list of top-level keys: update it with every key added to system/sphSchemes.
     EXPECT_EQ(schemesError("interaction: { scheme: riemann }\nkernal: { type: wendlandC2 }\n"),
-              "system/sphSchemes:2: key 'kernal': unknown key; valid keys: preset, interaction, kernel, densityFilter, "
-              "freeSurfaceReinitialisation, densitySummation, transportVelocity, particleCollisions, "
-              "divergenceCorrection, timeStepping, pairGeometry, sortEvery");
+              "system/sphSchemes:2: key 'kernal': unknown key; valid keys: preset, interaction, kernel, "
+              "divergenceCorrection, timeStepping, pairGeometry, sortEvery, densityFilter, densitySummation, "
+              "freeSurfaceReinitialisation, particleCollisions, transportVelocity");
     EXPECT_EQ(schemesError("interaction: { scheme: riemann }\nparticleCollisions: { distance: 1.2 }\n"),
               "system/sphSchemes:2: key 'particleCollisions.distance': must be below 1 dx, got 1.2");
     EXPECT_EQ(schemesError("interaction: { scheme: riemann }\nparticleCollisions: { restitution: 2 }\n"),
@@ -271,19 +280,25 @@ TEST_F(CaseDirectory, SphSchemesPresets) {
         EXPECT_EQ(s.limiter, preset.limiter);
         EXPECT_EQ(s.alpha, preset.alpha);
         EXPECT_EQ(s.kernel, preset.kernel);
-        EXPECT_EQ(s.filter, preset.filter);
-        EXPECT_EQ(s.filterEvery, preset.filterEvery);
+        EXPECT_EQ(s.presetEffects, preset.presetEffects);
         EXPECT_EQ(s.dualCriteria, preset.dualCriteria);
+        write("constant/physicalProperties", "dimension: 2\n" + water);
+        EXPECT_EQ(effectLine("densityFilter"), "instant (Shepard) every 20 steps");
         write("system/sphSchemes", "preset: " + name + "\nkernel: { hOverDx: 1.5 }\ntimeStepping: { scheme: singleCriterion }\n");
         const SphSchemes overridden = SphSchemes::read(dir_);
         EXPECT_EQ(overridden.hOverDx, 1.5);
         EXPECT_EQ(overridden.kernel, preset.kernel);
         EXPECT_FALSE(overridden.dualCriteria);
-        EXPECT_EQ(overridden.filter, preset.filter);
+        EXPECT_EQ(effectLine("densityFilter"), "instant (Shepard) every 20 steps");
+        // An effect's entry overrides the preset's key by key.
+        write("system/sphSchemes", "preset: " + name + "\ndensityFilter: { every: 5 }\n");
+        EXPECT_EQ(effectLine("densityFilter"), "instant (Shepard) every 5 steps");
+        write("system/sphSchemes", "preset: " + name + "\ndensityFilter: { type: none }\n");
+        EXPECT_EQ(effectLine("densityFilter"), "none");
     }
     const SphSchemes fast = SphSchemes::fromPreset("fast"), accurate = SphSchemes::fromPreset("accurate");
     EXPECT_FALSE(fast.scheme == accurate.scheme && fast.alpha == accurate.alpha && fast.limiter == accurate.limiter &&
-                 fast.kernel == accurate.kernel && fast.filter == accurate.filter && fast.dualCriteria == accurate.dualCriteria)
+                 fast.kernel == accurate.kernel && fast.dualCriteria == accurate.dualCriteria)
         << "fast and accurate are the same numerics";
     EXPECT_EQ(schemesError("preset: quick\n"),
               "system/sphSchemes:1: key 'preset': unknown type 'quick'; valid types: fast, balanced, accurate");

@@ -99,7 +99,7 @@ protected:
     // Builds the function of `yaml` (one controlDict entry) named `name` and samples `P` once.
     void sample(const std::string& name, const std::string& yaml, const Particles<2>& P, double time = 0.5) {
         const Dict entry = Dict::parse(yaml, "system/controlDict");
-        auto f = FunctionRegistry::make<2>(entry, {name, dir_, "0", &setup_});
+        auto f = makeFunction<2>(entry, {name, dir_, "0", &setup_});
         const Kernel kernel = caseKernel(setup_, 2);
         const Box<2> grid = boxAround(P, kernel.support());
         f->execute(Snapshot<2>(time, P, kernel, grid, setup_));

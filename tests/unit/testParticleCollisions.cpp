@@ -5,6 +5,7 @@
 // (1 - e^2) m a^2 / 4 (equal masses); and pairs that stay apart, or part, are left alone.
 #include "core/Simulation.hpp"
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include <map>
@@ -24,8 +25,9 @@ CaseSetup makeSetup(double distance, double restitution) {
     s.physics.c0 = 10.0;       // the reference speed c0 / 10 = 1 m/s, the speed of the pairs below
     s.physics.nu = 0;
     s.physics.gravity = {0, 0, 0};
-    s.schemes.collisionDistance = distance;
-    s.schemes.restitution = restitution;
+    if (distance > 0)
+        s.schemesDict = Dict::parse(fmt::format("particleCollisions: {{ distance: {}, restitution: {} }}", distance,
+                                                restitution), "system/sphSchemes");
     s.dx = dx;
     return s;
 }
@@ -54,7 +56,7 @@ std::map<std::int64_t, Vec<2>> collided(const CaseSetup& setup, const Particles<
     grid.hi = Vec<2>(1, 1);
     Simulation<2> sim(setup, particles, grid, 0.0, 0);
     sim.refreshNeighbours();
-    for (const auto& e : sim.effects()) e->correctVelocity(sim);
+    for (const auto& e : sim.effects()) e->collide(sim, {0.0, sim.advectionStepSize()});
     std::map<std::int64_t, Vec<2>> v;
     for (std::size_t i = 0; i < sim.particles().nFluid; ++i) v[sim.particles().id[i]] = sim.particles().vel[i];
     return v;

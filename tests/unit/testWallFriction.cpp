@@ -78,7 +78,7 @@ Vec<2> forceOnMiddle(const CaseSetup& setup, const Particles<2>& particles) {
     const auto& P = sim.particles();
     const std::vector<Vec<2>> before(P.vel.begin(), P.vel.end());
     for (const auto& e : sim.effects())
-        if (e->name() == "wallFriction") e->correctVelocity(sim);
+        if (e->name() == "wallFriction") e->applyWallStress(sim, {0.0, sim.advectionStepSize()});
     Vec<2> momentum = Vec<2>::Zero();
     for (std::size_t i = 0; i < P.nFluid; ++i)
         if (P.pos[i].x() > 20 * dx && P.pos[i].x() < 60 * dx) momentum += P.mass[i] * (P.vel[i] - before[i]);

@@ -20,9 +20,7 @@ int main(int argc, char** argv) {
     try {
         if (!args.parse(argc, argv)) return 0;
         if (args.has("listFunctions")) {
-            auto types = sluice::FunctionRegistry::types();
-            std::sort(types.begin(), types.end(), [](const auto& a, const auto& b) { return a.name < b.name; });
-            for (const auto& t : types) fmt::print("{:<12} {}\n", t.name, t.description);
+            for (const auto* t : sluice::FunctionRegistry::sorted()) fmt::print("{:<12} {}\n", t->name, t->description);
             return 0;
         }
         if (!args.has("func")) throw std::invalid_argument("give the function to run: -func NAME (see sluicePostProcess -help)");
