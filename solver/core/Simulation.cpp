@@ -201,24 +201,7 @@ template <int D> void Simulation<D>::freezeGeometry() {
         }));
     }
     if (setup_.schemes.divergenceCorrection) computeDivergenceCorrection();
-    if (setup_.hasWalls) computeWallNormals();
-}
-
-// n_i = -sum_w grad_i W_iw / |sum_w grad_i W_iw| over the wall neighbours: the wall's normal into the fluid as
-// particle i sees it (along a flat wall the normal exactly, in a corner the bisector). Zero without walls near.
-template <int D> void Simulation<D>::computeWallNormals() {
-    const auto& P = particles_;
-    const auto& ns = neighbours_;
-    wallNormal_.resize(P.nFluid);
-    forEach(P.nFluid, [&](std::size_t i) {
-        Vec<D> sum = Vec<D>::Zero();
-        for (std::size_t k = ns.wallBegin(i); k < ns.rowEnd(i); ++k) {
-            const auto g = pairGeometry(grid_.separation(P.pos[i], P.pos[ns.neighbours()[k]]), kernel_);
-            sum += g.dW * g.e;   // -grad_i W_iw = W'(r) e_iw, e_iw towards the wall and W' < 0
-        }
-        const double norm = sum.norm();
-        wallNormal_[i] = norm > 0 ? Vec<D>(sum / norm) : Vec<D>::Zero();
-    });
+    if (setup_.hasWalls) wallNormals(particles_, neighbours_, kernel_, wallNormal_);
 }
 
 // B_i = -(sum_j V_j r_ij (x) grad_i W_ij)^-1 = -(sum_j V_j r W'(r) e e^T)^-1, walls included. Where the kernel
@@ -297,9 +280,8 @@ template <int D> void Simulation<D>::acousticStep(double dt) {
 template <int D> template <class Geometry> void Simulation<D>::acousticStep(double dt, const Geometry& geometry) {
     auto& P = particles_;
     const std::size_t n = P.nFluid;
-    const PairInputs<D> in{P, volume_.data(), accPrior_, neighbours_, eos_,
-                           setup_.schemes.divergenceCorrection ? correction_.data() : nullptr, gravity_,
-                           setup_.hasWalls ? wallNormal_.data() : nullptr};
+    const PairInputs<D> in{P, volume_.data(), accPrior_.data(), neighbours_, eos_, wallModel(),
+                           setup_.schemes.divergenceCorrection ? correction_.data() : nullptr, gravity_};
 
     forEach(n, [&](std::size_t i) {
         P.rho[i] += 0.5 * dt * P.drho[i];

@@ -63,6 +63,11 @@ public:
     const EquationOfState& eos() const { return eos_; }
     const CaseSetup& setup() const { return setup_; }
     std::vector<Vec<D>>& priorAcceleration() { return accPrior_; }
+    const std::vector<Vec<D>>& priorAcceleration() const { return accPrior_; }
+    // The walls as the pair passes see them in this advection step.
+    WallModel<D> wallModel() const {
+        return {&particles_, &eos_, accPrior_.data(), setup_.hasWalls ? wallNormal_.data() : nullptr};
+    }
     std::vector<double>& scratch() { return scratch_; }
     // Pressure and volume from the density, after anything changed the density.
     void updateFromDensity();
@@ -79,7 +84,6 @@ private:
     template <class Geometry> void acousticStep(double dt, const Geometry& geometry);
     void cachePairGeometry();
     void computeDivergenceCorrection();
-    void computeWallNormals();
 
     CaseSetup setup_;
     Particles<D> particles_;

@@ -38,6 +38,7 @@ public:
                     const bool wall = k >= ns.wallBegin(i);
                     if (wall && !noSlip_[P.body[j]]) continue;
                     const double r = ns.box().separation(P.pos[i], P.pos[j]).norm();
+                    // A no-slip wall's mirrored velocity 2 v_w - v_i (WallModel) makes v_iw twice v_i - v_w.
                     const Vec<D> vij = wall ? Vec<D>(2.0 * (P.vel[i] - P.vel[j])) : Vec<D>(P.vel[i] - P.vel[j]);
                     sum += (P.mass[j] / P.rho[j] * W.dW(r) / (r + eps)) * vij;
                 }

@@ -3,12 +3,12 @@
 // and that body's wall particles, exactly as the solver applies it:
 //   F = - sum_{i fluid} m_i sum_{w in body} (V_w / rho_i) P_iw W'(r_iw) e_iw,     M = sum (x_w - CofR) x f_iw,
 // with P_iw the pair pressure of the case's scheme (Riemann: 2 p* of the one-sided problem; weighted: p_i + p_w
-// and artificial viscosity), the wall state mirrored from i with the hydrostatic extrapolation along e_iw
-// (detail::wallState), e_iw from i to w and W' < 0, so that a positive pressure pushes the body away from the
-// fluid. Fluid-fluid pairs cancel in pairs, so the sum over all bodies balances the fluid's weight and
-// inertia: for water at rest, sum over bodies of F = -M g. The extrapolation takes gravity as the fluid's
-// acceleration without pressure (the solver adds the viscous acceleration, zero at rest); viscous wall shear is
-// not included (Sluice's walls have no viscous force term in the momentum equation).
+// and artificial viscosity) from the solver's own wall model (interaction/WallModel.hpp, Snapshot::walls), e_iw
+// from i to w and W' < 0, so that a positive pressure pushes the body away from the fluid. Fluid-fluid pairs
+// cancel in pairs, so the sum over all bodies balances the fluid's weight and inertia: for water at rest, sum
+// over bodies of F = -M g. During the run this is the force the solver applies; from a written time the
+// extrapolation takes gravity as the acceleration without pressure (the viscous part, zero at rest, is not
+// written). Viscous wall shear is not included.
 //   tank: { type: forces, body: tank, CofR: [0, 0], interval: 0.01 }
 #include "functions/FunctionObject.hpp"
 #include "interaction/PairPasses.hpp"
@@ -68,10 +68,7 @@ private:
     template <class Scheme> Sums total(const Snapshot<D>& s, const Scheme& scheme) const {
         const auto& P = s.particles();
         const auto& ns = s.neighbours();
-        std::vector<double> volume(P.size());
-        for (std::size_t j = 0; j < P.size(); ++j) volume[j] = P.mass[j] / P.rho[j];
-        const std::vector<Vec<D>> accPrior(P.nFluid, s.gravity());
-        const PairInputs<D> in{P, volume.data(), accPrior, ns, s.eos(), nullptr};
+        const WallModel<D>& walls = s.walls();
         // Deterministic: the same sums, to the last digit, whatever the number of threads.
         return tbb::parallel_deterministic_reduce(
             tbb::blocked_range<std::size_t>(0, P.nFluid), Sums(Sums::Zero()),
@@ -84,9 +81,8 @@ private:
                         const Vec<D> separation = s.grid().separation(P.pos[i], P.pos[w]);
                         if (separation.squaredNorm() == 0) continue;
                         const auto g = pairGeometry(separation, s.kernel());
-                        const double UL = P.vel[i].dot(g.e), UR = -UL + 2.0 * P.vel[w].dot(g.e);
-                        const PairState R = detail::wallState(in, i, w, L, g.e, g.r);
-                        const Vec<D> f = (-P.mass[i] * volume[w] / L.rho * scheme.P(L, R, UL, UR, g.r) * g.dW) * g.e;
+                        const double Vw = P.mass[w] / P.rho[w];
+                        const Vec<D> f = (-P.mass[i] * (Vw * walls.pairPressure(scheme, i, w, L, P.vel[i], g) * g.dW) / L.rho) * g.e;
                         const Vec<D> arm = P.pos[w] - CofR_;
                         acc.template head<D>() += f;
                         if constexpr (D == 2) {

@@ -11,9 +11,9 @@ namespace sluice {
 
 template <int D>
 Snapshot<D>::Snapshot(double time, const Particles<D>& particles, const Kernel& kernel, const Box<D>& grid,
-                      const CaseSetup& setup) :
+                      const CaseSetup& setup, std::optional<WallModel<D>> solverWalls) :
     time_(time), particles_(particles), kernel_(kernel), grid_(grid), setup_(setup),
-    eos_(setup.physics.equationOfState()) {
+    eos_(setup.physics.equationOfState()), walls_(solverWalls) {
     for (int k = 0; k < D; ++k) gravity_[k] = setup.physics.gravity[k];
 }
 
@@ -23,6 +23,16 @@ template <int D> const NeighbourSearch<D>& Snapshot<D>::neighbours() const {
         neighbours_->build(particles_.pos, particles_.nFluid);
     });
     return *neighbours_;
+}
+
+template <int D> const WallModel<D>& Snapshot<D>::walls() const {
+    std::call_once(wallsBuilt_, [&] {
+        if (walls_) return;
+        wallNormals(particles_, neighbours(), kernel_, wallNormal_);
+        accPrior_.assign(particles_.nFluid, gravity_);
+        walls_ = WallModel<D>{&particles_, &eos_, accPrior_.data(), wallNormal_.data()};
+    });
+    return *walls_;
 }
 
 template <int D> const PointSearch<D>& Snapshot<D>::fluid() const {

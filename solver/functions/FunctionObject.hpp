@@ -8,6 +8,7 @@
 #include "core/Registry.hpp"
 #include "effects/Effect.hpp"
 #include "functions/CsvFile.hpp"
+#include "interaction/WallModel.hpp"
 #include "kernels/Kernel.hpp"
 #include "neighbours/NeighbourSearch.hpp"
 #include "neighbours/PointSearch.hpp"
@@ -16,6 +17,7 @@
 #include <functional>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -25,8 +27,9 @@ namespace sluice {
 // The searches are built on first use and shared by every function sampling this snapshot.
 template <int D> class Snapshot {
 public:
+    // `solverWalls`: the wall model the solver applies in this advection step, during the run.
     Snapshot(double time, const Particles<D>& particles, const Kernel& kernel, const Box<D>& grid,
-             const CaseSetup& setup);
+             const CaseSetup& setup, std::optional<WallModel<D>> solverWalls = std::nullopt);
 
     double time() const { return time_; }
     const Particles<D>& particles() const { return particles_; }
@@ -39,6 +42,10 @@ public:
     const NeighbourSearch<D>& neighbours() const;
     // The fluid particles, for sums at arbitrary points within the kernel support.
     const PointSearch<D>& fluid() const;
+    // The walls as the solver sees them: its own model during the run; from a written time, the same model with
+    // the normals from the wall particles in each support and gravity as the acceleration without pressure (the
+    // viscous part, zero at rest, is not written).
+    const WallModel<D>& walls() const;
 
 private:
     double time_;
@@ -49,9 +56,11 @@ private:
     EquationOfState eos_;
     Vec<D> gravity_;
     // Built once even when threads ask at the same time (a parallel loop over stations or grid nodes).
-    mutable std::once_flag neighboursBuilt_, fluidBuilt_;
+    mutable std::once_flag neighboursBuilt_, fluidBuilt_, wallsBuilt_;
     mutable std::unique_ptr<NeighbourSearch<D>> neighbours_;
     mutable std::unique_ptr<PointSearch<D>> fluid_;
+    mutable std::optional<WallModel<D>> walls_;
+    mutable std::vector<Vec<D>> wallNormal_, accPrior_;   // of a wall model rebuilt from a written time
 };
 
 // What a function knows besides its entry.

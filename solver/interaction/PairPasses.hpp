@@ -7,6 +7,7 @@
 #include "core/Particles.hpp"
 #include "eos/EquationOfState.hpp"
 #include "interaction/Schemes.hpp"
+#include "interaction/WallModel.hpp"
 #include "kernels/Kernel.hpp"
 #include "neighbours/NeighbourSearch.hpp"
 
@@ -17,25 +18,13 @@ namespace sluice {
 template <int D> struct PairInputs {
     const Particles<D>& particles;
     const double* volume;                   // m / rho of every particle, kept current by the integrator
-    const std::vector<Vec<D>>& accPrior;
+    const Vec<D>* accPrior;                 // per fluid particle: the acceleration without pressure
     const NeighbourSearch<D>& neighbours;
     const EquationOfState& eos;
+    WallModel<D> wall;
     const Eigen::Matrix<double, D, D>* correction = nullptr;   // divergence correction B_i, when enabled
     Vec<D> gravity = Vec<D>::Zero();        // for the hydrostatic part of the continuity's pressure difference
-    const Vec<D>* wallNormal = nullptr;     // per fluid particle, into the fluid; null: mirror along e_iw
 };
-
-// The geometry of pair (i, j) at row entry k: unit vector e_ij (from i to j), distance r and W'(r).
-template <int D> struct PairGeometry {
-    Vec<D> e;
-    double r;
-    double dW;
-};
-
-template <int D> inline PairGeometry<D> pairGeometry(const Vec<D>& separation, const Kernel& kernel) {
-    const double r = separation.norm();
-    return {separation * (-1.0 / r), r, kernel.dW(r)};
-}
 
 // Geometry computed once per advection step (Zhang's frozen pair geometry), stored in single precision: the
 // pair loops stream the cache twice per acoustic step, and half the bytes is half the memory traffic. The
@@ -64,30 +53,6 @@ template <int D, bool Periodic> struct LiveGeometry {
     }
 };
 
-namespace detail {
-
-// The mirrored state of wall particle w seen from fluid particle i (one-sided Riemann problem): the pressure is
-// extrapolated hydrostatically along e_iw with the fluid's acceleration without pressure.
-template <int D>
-inline PairState wallState(const PairInputs<D>& in, std::size_t i, std::size_t w, const PairState& L,
-                           const Vec<D>& e, double r) {
-    const double pw = L.p + L.rho * r * std::max(0.0, (in.accPrior[i] - in.particles.acc[w]).dot(e));
-    const double rhow = in.eos.density(pw);
-    return {rhow, pw, in.eos.soundSpeed(rhow)};
-}
-
-// The velocity of the mirrored state: v_i reflected at the wall, v_i - 2 ((v_i - v_w) . n_i) n_i, so that only
-// the motion towards or away from the wall meets the wall; sliding along it meets nothing (a free-slip wall; the
-// viscous term makes a no-slip wall). Without normals, the reflection along e_iw, 2 v_w - v_i.
-template <int D> inline Vec<D> mirroredVelocity(const PairInputs<D>& in, std::size_t i, std::size_t w, const Vec<D>& vi) {
-    const Vec<D>& vw = in.particles.vel[w];
-    if (!in.wallNormal) return 2.0 * vw - vi;
-    const Vec<D>& n = in.wallNormal[i];
-    return vi - 2.0 * (vi - vw).dot(n) * n;
-}
-
-} // namespace detail
-
 // dv_i/dt = a_prior_i + sum_j V_j P_ij / rho_i W'(r) e_ij
 template <int D, class Scheme, class Geometry>
 inline Vec<D> momentum(const PairInputs<D>& in, const Scheme& scheme, const Geometry& geometry, std::size_t i) {
@@ -107,9 +72,7 @@ inline Vec<D> momentum(const PairInputs<D>& in, const Scheme& scheme, const Geom
     for (std::size_t k = ns.wallBegin(i), end = ns.rowEnd(i); k < end; ++k) {
         const std::uint32_t w = list[k];
         const auto& g = geometry(i, k, w);
-        const double UL = vi.dot(g.e), UR = detail::mirroredVelocity(in, i, w, vi).dot(g.e);
-        const PairState R = detail::wallState(in, i, w, L, g.e, g.r);
-        sum += (in.volume[w] * scheme.P(L, R, UL, UR, g.r) * g.dW) * g.e;
+        sum += (in.volume[w] * in.wall.pairPressure(scheme, i, w, L, vi, g) * g.dW) * g.e;
     }
     return in.accPrior[i] + sum / L.rho;
 }
@@ -149,9 +112,9 @@ inline double continuityPass(const PairInputs<D>& in, const Scheme& scheme, cons
     for (std::size_t k = ns.wallBegin(i), end = ns.rowEnd(i); k < end; ++k) {
         const std::uint32_t w = list[k];
         const auto& g = geometry(i, k, w);
-        const Vec<D> mirrored = detail::mirroredVelocity(in, i, w, vi);
+        const Vec<D> mirrored = in.wall.velocity(i, w, vi);
         const double UL = vi.dot(g.e), UR = mirrored.dot(g.e);
-        const PairState R{detail::wallState(in, i, w, L, g.e, g.r).rho, L.p, L.c};
+        const PairState R{in.wall.state(i, w, L, g.e, g.r).rho, L.p, L.c};
         sum += in.volume[w] * term(g.e, vi - mirrored, UL, UR, scheme.J(L, R, UL, UR)) * g.dW;
     }
     return -L.rho * sum;

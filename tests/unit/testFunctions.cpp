@@ -153,7 +153,9 @@ TEST_F(Functions, ProbesReadTheHydrostaticPressure) {
 }
 
 // The force is the reaction to the wall terms of the solver's momentum equation: summed over all bodies it is
-// -sum_i m_i (dv_i/dt - g), with dv_i/dt from the solver's own momentum pass (fluid-fluid pairs cancel).
+// -sum_i m_i (dv_i/dt - g), with dv_i/dt from the solver's own momentum pass and wall model (the velocity
+// reflected at the wall normal from the wall particles in the support; fluid-fluid pairs cancel). The fluid
+// moves, so a force mirrored otherwise (along e_iw) would differ.
 TEST_F(Functions, ForcesAreTheReactionToTheMomentumEquationsWallTerms) {
     const double L = 1.0, H = 0.5;
     const auto eos = setup_.physics.equationOfState();
@@ -175,14 +177,17 @@ TEST_F(Functions, ForcesAreTheReactionToTheMomentumEquationsWallTerms) {
     std::vector<double> volume(P.size());
     for (std::size_t j = 0; j < P.size(); ++j) volume[j] = P.mass[j] / P.rho[j];
     const std::vector<Vec<2>> prior(P.nFluid, Vec<2>(0, -g));
-    const PairInputs<2> in{P, volume.data(), prior, ns, eos, nullptr};
+    std::vector<Vec<2>> normals;
+    wallNormals(P, ns, kernel, normals);
+    const PairInputs<2> in{P, volume.data(), prior.data(), ns, eos, {&P, &eos, prior.data(), normals.data()}};
     Vec<2> expected = Vec<2>::Zero();
     for (std::size_t i = 0; i < P.nFluid; ++i) {
         const Vec<2> a = momentum(in, RiemannScheme{{3.0, true}}, LiveGeometry<2, false>{P.pos.data(), &box, &kernel}, i);
         expected -= P.mass[i] * (a - prior[i]);
     }
-    EXPECT_NEAR(total.x(), expected.x(), 1e-9 * expected.norm());
-    EXPECT_NEAR(total.y(), expected.y(), 1e-9 * expected.norm());
+    // To the CSV's 9 significant digits: half a unit in the 9th digit of each body's force, three bodies.
+    EXPECT_NEAR(total.x(), expected.x(), 3 * 5e-9 * expected.norm());
+    EXPECT_NEAR(total.y(), expected.y(), 3 * 5e-9 * expected.norm());
     EXPECT_TRUE(std::isfinite(moment));
 }
 

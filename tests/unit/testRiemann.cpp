@@ -63,7 +63,7 @@ template <class Scheme> void expectMomentumConserved(const Scheme& scheme) {
     const std::vector<Vec<D>> accPrior(P.size(), Vec<D>::Zero());
     std::vector<double> volume(P.size());
     for (std::size_t i = 0; i < P.size(); ++i) volume[i] = P.mass[i] / P.rho[i];
-    const PairInputs<D> in{P, volume.data(), accPrior, search, eos};
+    const PairInputs<D> in{P, volume.data(), accPrior.data(), search, eos, {&P, &eos, accPrior.data(), nullptr}};
     const LiveGeometry<D, false> geometry{P.pos.data(), &box, &W};
     Vec<D> total = Vec<D>::Zero(), scale = Vec<D>::Zero();
     for (std::size_t i = 0; i < P.size(); ++i) {
@@ -110,7 +110,7 @@ TEST(PairTerms, ContinuityKeepsHydrostaticWaterAtRest) {
     const std::vector<Vec<D>> accPrior(P.size(), Vec<D>(0, -g));
     std::vector<double> volume(P.size());
     for (std::size_t i = 0; i < P.size(); ++i) volume[i] = P.mass[i] / P.rho[i];
-    PairInputs<D> in{P, volume.data(), accPrior, search, eos};
+    PairInputs<D> in{P, volume.data(), accPrior.data(), search, eos, {&P, &eos, accPrior.data(), nullptr}};
     in.gravity = Vec<D>(0, -g);
     const LiveGeometry<D, true> geometry{P.pos.data(), &box, &W};
     const RiemannScheme scheme{{3.0, true}};
@@ -157,8 +157,7 @@ TEST(PairTerms, SlidingAlongAFreeSlipWallMeetsNoFriction) {
     std::vector<double> volume(P.size());
     for (std::size_t i = 0; i < P.size(); ++i) volume[i] = P.mass[i] / P.rho[i];
     const std::vector<Vec<D>> normal{Vec<D>(0, 1)};
-    PairInputs<D> in{P, volume.data(), accPrior, search, eos};
-    in.wallNormal = normal.data();
+    PairInputs<D> in{P, volume.data(), accPrior.data(), search, eos, {&P, &eos, accPrior.data(), normal.data()}};
     const LiveGeometry<D, false> geometry{P.pos.data(), &box, &W};
     const RiemannScheme scheme{{3.0, true}};
     const Vec<D> atRest = momentum(in, scheme, geometry, 0);
@@ -167,6 +166,6 @@ TEST(PairTerms, SlidingAlongAFreeSlipWallMeetsNoFriction) {
     EXPECT_GT(atRest.y(), 0) << "the wall pushes the compressed particle up";
     EXPECT_NEAR((sliding - atRest).norm(), 0, 1e-12 * atRest.norm());
     EXPECT_NEAR(continuity(in, scheme, geometry, 0), 0, 1e-12 * rho0);
-    in.wallNormal = nullptr;   // the reflection along e_iw: the sliding particle is braked
+    in.wall.normal = nullptr;   // the reflection along e_iw: the sliding particle is braked
     EXPECT_LT(momentum(in, scheme, geometry, 0).x(), -0.01 * atRest.y());
 }

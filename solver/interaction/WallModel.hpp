@@ -1,0 +1,80 @@
+#pragma once
+// The wall model: what a fluid particle i sees of a wall particle w, in one place for the pair passes, the
+// viscous term and the forces function object. Walls answer with the mirrored state of a one-sided Riemann
+// problem: the velocity reflected at the wall (only the motion towards or away from the wall meets it; sliding
+// along it meets nothing, a free-slip wall; the viscous term makes a no-slip wall), and the pressure extrapolated
+// from p_i hydrostatically along e_iw with the acceleration without pressure relative to the wall's.
+// Each wall particle carries its body's velocity and acceleration (Particles vel, acc), set by the body.
+#include "core/Particles.hpp"
+#include "eos/EquationOfState.hpp"
+#include "interaction/Schemes.hpp"
+#include "kernels/Kernel.hpp"
+#include "neighbours/NeighbourSearch.hpp"
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <vector>
+
+namespace sluice {
+
+// The geometry of pair (i, j): unit vector e_ij (from i to j), distance r and W'(r).
+template <int D> struct PairGeometry {
+    Vec<D> e;
+    double r;
+    double dW;
+};
+
+template <int D> inline PairGeometry<D> pairGeometry(const Vec<D>& separation, const Kernel& kernel) {
+    const double r = separation.norm();
+    return {separation * (-1.0 / r), r, kernel.dW(r)};
+}
+
+template <int D> struct WallModel {
+    const Particles<D>* particles = nullptr;
+    const EquationOfState* eos = nullptr;
+    const Vec<D>* accPrior = nullptr;   // per fluid particle: the acceleration without pressure
+    const Vec<D>* normal = nullptr;     // per fluid particle, into the fluid; null: reflect along e_iw
+
+    // The mirrored velocity, v_i - 2 ((v_i - v_w) . n_i) n_i; without normals, 2 v_w - v_i.
+    Vec<D> velocity(std::size_t i, std::size_t w, const Vec<D>& vi) const {
+        const Vec<D>& vw = particles->vel[w];
+        if (!normal) return 2.0 * vw - vi;
+        const Vec<D>& n = normal[i];
+        return vi - 2.0 * (vi - vw).dot(n) * n;
+    }
+    // The mirrored state: p_w = p_i + rho_i r max(0, (a_i - a_w) . e_iw), its density from the EOS.
+    PairState state(std::size_t i, std::size_t w, const PairState& L, const Vec<D>& e, double r) const {
+        const double pw = L.p + L.rho * r * std::max(0.0, (accPrior[i] - particles->acc[w]).dot(e));
+        const double rhow = eos->density(pw);
+        return {rhow, pw, eos->soundSpeed(rhow)};
+    }
+    // The pair pressure P_iw of the momentum equation, dv_i/dt += V_w P_iw / rho_i W'(r) e_iw.
+    template <class Scheme>
+    double pairPressure(const Scheme& scheme, std::size_t i, std::size_t w, const PairState& L, const Vec<D>& vi,
+                        const PairGeometry<D>& g) const {
+        const double UL = vi.dot(g.e), UR = velocity(i, w, vi).dot(g.e);
+        return scheme.P(L, state(i, w, L, g.e, g.r), UL, UR, g.r);
+    }
+};
+
+// n_i = -sum_w grad_i W_iw / |sum_w grad_i W_iw| over the wall neighbours: the wall's normal into the fluid as
+// particle i sees it (along a flat wall the normal exactly, in a corner the bisector). Zero without walls near.
+template <int D>
+void wallNormals(const Particles<D>& P, const NeighbourSearch<D>& ns, const Kernel& kernel, std::vector<Vec<D>>& out) {
+    out.resize(P.nFluid);
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, P.nFluid), [&](const auto& range) {
+        for (std::size_t i = range.begin(); i != range.end(); ++i) {
+            Vec<D> sum = Vec<D>::Zero();
+            for (std::size_t k = ns.wallBegin(i); k < ns.rowEnd(i); ++k) {
+                const auto g = pairGeometry(ns.box().separation(P.pos[i], P.pos[ns.neighbours()[k]]), kernel);
+                sum += g.dW * g.e;   // -grad_i W_iw = W'(r) e_iw, e_iw towards the wall and W' < 0
+            }
+            const double norm = sum.norm();
+            out[i] = norm > 0 ? Vec<D>(sum / norm) : Vec<D>::Zero();
+        }
+    });
+}
+
+} // namespace sluice
