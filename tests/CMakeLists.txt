@@ -28,6 +28,7 @@ add_executable(physicsTests
   physics/testPostProcess.cpp
   physics/testStabilityMonitors.cpp
   physics/testBodyForceTable.cpp
+  physics/testTwoFluids.cpp
 )
 target_link_libraries(physicsTests PRIVATE sluice sluiceParticleGenerator GTest::gtest_main)
 target_compile_definitions(physicsTests PRIVATE SLUICE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -89,11 +89,13 @@ void checkParticles(const CaseSetup& setup, const Particles<D>& P, const std::st
         for (std::size_t i = 0; i < P.nFluid; ++i) lo = std::min(lo, up.dot(P.pos[i])), hi = std::max(hi, up.dot(P.pos[i]));
     }
     for (std::size_t i = 0; i < P.nFluid; ++i) vmax = std::max(vmax, P.vel[i].norm());
-    const double expected = std::max(physics.Umax ? *physics.Umax : std::sqrt(2.0 * g.norm() * (hi - lo)), vmax);
-    if (physics.soundSpeed() < 10.0 * expected)
-        fmt::print(log, "warning: constant/physicalProperties: c0 = {:.4g} m/s is less than 10 times the speed the "
-                        "flow can reach, {:.4g} m/s (Mach {:.2f} > 0.1: density errors above 1 %)\n",
-                   physics.soundSpeed(), expected, expected / physics.soundSpeed());
+    for (const auto& fluid : physics.fluids) {
+        const double expected = std::max(fluid.Umax ? *fluid.Umax : std::sqrt(2.0 * g.norm() * (hi - lo)), vmax);
+        if (fluid.soundSpeed() < 10.0 * expected)
+            fmt::print(log, "warning: constant/physicalProperties: fluid '{}': c0 = {:.4g} m/s is less than 10 times "
+                            "the speed the flow can reach, {:.4g} m/s (Mach {:.2f} > 0.1: density errors above 1 %)\n",
+                       fluid.name, fluid.soundSpeed(), expected, expected / fluid.soundSpeed());
+    }
 }
 
 // The stability checks of the last step: which failed, and at which particles; empty when all pass.
@@ -133,11 +135,17 @@ template <int D> int run(const fs::path& caseDir, const ControlDict& control, co
     setup.hasWalls = start.particles.nWall() > 0;
     setup.acousticStep = control.deltaT;
     if (start.particles.nFluid == 0) throw CaseError(fmt::format("{}: the case has no fluid particles", startName));
+    for (std::size_t i = 0; i < start.particles.nFluid; ++i)
+        if (start.particles.material[i] < 0 || start.particles.material[i] >= static_cast<int>(setup.physics.fluids.size()))
+            throw CaseError(fmt::format("{}/particles.vtp: fluid particle {} is of fluid {}, but "
+                                        "constant/physicalProperties lists {} fluid(s)",
+                                        startName, start.particles.id[i], start.particles.material[i],
+                                        setup.physics.fluids.size()));
     for (std::size_t w = start.particles.nFluid; w < start.particles.size(); ++w)
-        if (start.particles.body[w] < 0 || start.particles.body[w] >= static_cast<int>(setup.physics.walls.size()))
+        if (start.particles.material[w] < 0 || start.particles.material[w] >= static_cast<int>(setup.physics.walls.size()))
             throw CaseError(fmt::format("{}/particles.vtp: wall particle {} belongs to body {}, but "
                                         "constant/physicalProperties lists {} wall(s)",
-                                        startName, start.particles.id[w], start.particles.body[w], setup.physics.walls.size()));
+                                        startName, start.particles.id[w], start.particles.material[w], setup.physics.walls.size()));
 
     checkParticles(setup, start.particles, startName, log);
     const double support = setup.schemes.hOverDx * setup.dx * 2.0;
@@ -173,9 +181,10 @@ template <int D> int run(const fs::path& caseDir, const ControlDict& control, co
                sim.time(), startName, threads);
     fmt::print(log, "Particles  : {} fluid, {} wall, {}-D, dx = {} m\nScheme     : {}\n", nFluid, nWall, D, setup.dx,
                schemeLine(setup.schemes, sim.kernel().h()));
-    fmt::print(log, "Fluid      : {}: rho0 = {} kg/m3, c0 = {} m/s, {} EOS\nEffects    :{}\n", setup.physics.fluidName,
-               setup.physics.rho0, sim.eos().c0(), setup.physics.eos == EosType::linear ? "linear" : "Tait",
-               sim.effects().empty() ? " none" : "");
+    for (const auto& f : setup.physics.fluids)
+        fmt::print(log, "Fluid      : {}: rho0 = {} kg/m3, c0 = {} m/s, {} EOS\n", f.name, f.rho0, f.soundSpeed(),
+                   f.eos == EosType::linear ? "linear" : "Tait");
+    fmt::print(log, "Effects    :{}\n", sim.effects().empty() ? " none" : "");
     for (const auto& e : sim.effects()) fmt::print(log, "  {:<28} {}\n", e->name(), e->parameters());
     for (const auto& [name, entry] : control.functions) fmt::print(log, "Function   : {} ({})\n", name, entry.template get<std::string>("type"));
     executeFunctions();

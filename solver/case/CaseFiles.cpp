@@ -13,6 +13,42 @@ namespace sluice {
 
 namespace fs = std::filesystem;
 
+std::vector<EquationOfState> PhysicalProperties::equationsOfState() const {
+    std::vector<EquationOfState> out;
+    for (const auto& f : fluids) out.push_back(f.equationOfState());
+    return out;
+}
+
+double PhysicalProperties::maxViscosity() const {
+    double nu = 0;
+    for (const auto& f : fluids) nu = std::max(nu, f.nu);
+    return nu;
+}
+
+double PhysicalProperties::referenceSpeed() const {
+    double u = 0;
+    for (const auto& f : fluids) u = std::max(u, f.referenceSpeed());
+    return u;
+}
+
+double PhysicalProperties::maxSoundSpeed() const {
+    double c = 0;
+    for (const auto& f : fluids) c = std::max(c, f.soundSpeed());
+    return c;
+}
+
+int PhysicalProperties::fluidIndex(const std::string& name) const {
+    for (std::size_t k = 0; k < fluids.size(); ++k)
+        if (fluids[k].name == name) return static_cast<int>(k);
+    return -1;
+}
+
+std::string PhysicalProperties::fluidNames() const {
+    std::vector<std::string> names;
+    for (const auto& f : fluids) names.push_back(f.name);
+    return fmt::format("{}", fmt::join(names, ", "));
+}
+
 int PhysicalProperties::wallIndex(const std::string& name) const {
     for (std::size_t k = 0; k < walls.size(); ++k)
         if (walls[k].name == name) return static_cast<int>(k);
@@ -35,22 +71,25 @@ PhysicalProperties PhysicalProperties::parse(const Dict& d) {
     }
 
     const Dict fluids = d.sub("fluids");
-    const auto names = fluids.keys();
-    if (names.size() != 1) fluids.failHere(fmt::format("exactly one fluid is supported, found {}", names.size()));
-    pp.fluidName = names.front();
-    const Dict fluid = fluids.sub(pp.fluidName);
-    fluid.allowOnly({"rho0", "nu", "eos", "Umax"});
-    pp.rho0 = fluid.positive("rho0");
-    pp.nu = fluid.getOr<double>("nu", 0.0);
-    if (pp.nu < 0) fluid.fail("nu", fmt::format("must not be negative, got {}", pp.nu));
-    if (fluid.has("Umax")) pp.Umax = fluid.positive("Umax");
-    const Dict eos = fluid.sub("eos");
-    eos.allowOnly({"type", "c0", "pBackground"});
-    pp.pBackground = eos.getOr<double>("pBackground", 0.0);
-    if (pp.pBackground < 0) eos.fail("pBackground", fmt::format("must not be negative, got {}", pp.pBackground));
-    pp.eos = eos.choice("type", {"linear", "tait"}) == "linear" ? EosType::linear : EosType::tait;
-    if (eos.has("c0")) pp.c0 = eos.positive("c0");
-    if (!pp.c0 && !pp.Umax) eos.failHere("give 'c0', or 'Umax' in the fluid so that c0 = 10 Umax");
+    if (fluids.keys().empty()) fluids.failHere("give at least one fluid, as 'water: { rho0: 1000, eos: { ... } }'");
+    for (const auto& name : fluids.keys()) {
+        const Dict fluid = fluids.sub(name);
+        fluid.allowOnly({"rho0", "nu", "eos", "Umax"});
+        Fluid f;
+        f.name = name;
+        f.rho0 = fluid.positive("rho0");
+        f.nu = fluid.getOr<double>("nu", 0.0);
+        if (f.nu < 0) fluid.fail("nu", fmt::format("must not be negative, got {}", f.nu));
+        if (fluid.has("Umax")) f.Umax = fluid.positive("Umax");
+        const Dict eos = fluid.sub("eos");
+        eos.allowOnly({"type", "c0", "pBackground"});
+        f.pBackground = eos.getOr<double>("pBackground", 0.0);
+        if (f.pBackground < 0) eos.fail("pBackground", fmt::format("must not be negative, got {}", f.pBackground));
+        f.eos = eos.choice("type", {"linear", "tait"}) == "linear" ? EosType::linear : EosType::tait;
+        if (eos.has("c0")) f.c0 = eos.positive("c0");
+        if (!f.c0 && !f.Umax) eos.failHere("give 'c0', or 'Umax' in the fluid so that c0 = 10 Umax");
+        pp.fluids.push_back(f);
+    }
 
     const Dict walls = d.subOrEmpty("walls");
     for (const auto& name : walls.keys()) {
@@ -65,7 +104,8 @@ PhysicalProperties PhysicalProperties::parse(const Dict& d) {
         if (wall.logLawFriction) {   // the wall function gives the wall's whole shear stress: the wall slips
             if (w.has("noSlip") && wall.noSlip)
                 w.fail("noSlip", "a wall with 'friction: logLaw' slips: the log law gives its shear stress");
-            if (pp.nu <= 0) w.fail("friction", "logLaw needs the fluid's viscosity 'nu' > 0");
+            for (const auto& f : pp.fluids)
+                if (f.nu <= 0) w.fail("friction", fmt::format("logLaw needs the fluids' viscosity 'nu' > 0 ('{}')", f.name));
             wall.noSlip = false;
         }
         pp.walls.push_back(wall);

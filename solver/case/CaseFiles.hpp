@@ -16,13 +16,22 @@ namespace sluice {
 struct PhysicalProperties {
     int dimension = 2;
     std::array<double, 3> gravity{0, 0, 0};
-    std::string fluidName;
-    double rho0 = 1000;
-    double nu = 0;                      // kinematic viscosity; > 0 implies laminar viscosity
-    EosType eos = EosType::linear;
-    std::optional<double> c0;           // absent: 10 U_max
-    double pBackground = 0;             // background pressure of the EOS
-    std::optional<double> Umax;         // the expected maximum speed (needed when c0 is absent)
+    // A fluid phase, the material of fluid particles. Each has its own density, viscosity and EOS; the physics
+    // between phases of different density (interface terms, surface tension) belongs to the multiphase model.
+    struct Fluid {
+        std::string name{};
+        double rho0 = 1000;
+        double nu = 0;                      // kinematic viscosity; > 0 implies laminar viscosity
+        EosType eos = EosType::linear;
+        std::optional<double> c0{};         // absent: 10 U_max
+        double pBackground = 0;             // background pressure of the EOS
+        std::optional<double> Umax{};       // the expected maximum speed (needed when c0 is absent)
+
+        double soundSpeed() const { return c0 ? *c0 : 10.0 * *Umax; }
+        EquationOfState equationOfState() const { return {eos, rho0, soundSpeed(), pBackground}; }
+        double referenceSpeed() const { return Umax ? *Umax : soundSpeed() / 10.0; }
+    };
+    std::vector<Fluid> fluids;          // in the order of the file: a fluid particle's material indexes it
     // A wall's particles stay where they are; a wall may slide along its own surface (a plate along itself, a
     // cylinder about its axis), which leaves its shape in place: its particles then carry that velocity.
     struct Wall {
@@ -35,9 +44,12 @@ struct PhysicalProperties {
     std::array<bool, 3> periodic{false, false, false};
     std::optional<std::array<double, 3>> domainMin, domainMax;
 
-    double soundSpeed() const { return c0 ? *c0 : 10.0 * *Umax; }
-    EquationOfState equationOfState() const { return {eos, rho0, soundSpeed(), pBackground}; }
-    double referenceSpeed() const { return Umax ? *Umax : soundSpeed() / 10.0; }
+    std::vector<EquationOfState> equationsOfState() const;   // one per fluid
+    double maxViscosity() const;        // over the fluids
+    double referenceSpeed() const;      // the largest of the fluids'
+    double maxSoundSpeed() const;
+    int fluidIndex(const std::string& name) const;  // -1 when there is no such fluid
+    std::string fluidNames() const;                 // "water, oil"
     int wallIndex(const std::string& name) const;   // -1 when there is no such wall
     static PhysicalProperties read(const std::filesystem::path& caseDir);
     static PhysicalProperties parse(const Dict& d);   // the same checks on a dictionary already read

@@ -1,7 +1,9 @@
 #pragma once
-// Particle storage as a structure of arrays. Fluid particles come first, [0, nFluid); wall particles follow,
-// [nFluid, size()). Arrays are reordered together (by cell, for memory locality); `id` keeps each particle's
-// identity across reorderings, for output and restart.
+// Particle storage as a structure of arrays. Every particle carries its material: for a fluid particle its
+// fluid (an index into physicalProperties `fluids`), for a wall particle its body (an index into `walls`). The
+// kind is still the storage range: fluid first, [0, nFluid), walls after it, so that the loops over the fluid
+// are dense (the VTK files write it as the `kind` array). Arrays are reordered together (by cell, for
+// memory locality); `id` keeps each particle's identity across reorderings, for output and restart.
 #include "core/Vector.hpp"
 
 #include <cstdint>
@@ -18,7 +20,7 @@ template <int D> struct Particles {
     std::vector<double> drho;   // drho/dt of the last continuity pass (part of the state: Verlet uses it)
     std::vector<Vec<D>> acc;    // dv/dt of the last momentum pass
     std::vector<std::int64_t> id;
-    std::vector<std::int32_t> body;   // for walls: which wall body (index into the case's walls)
+    std::vector<std::int32_t> material;   // fluid: its fluid; wall: its body
     std::size_t nFluid = 0;
 
     std::size_t size() const { return pos.size(); }
@@ -33,12 +35,12 @@ template <int D> struct Particles {
         drho.resize(n, 0.0);
         acc.resize(n, Vec<D>::Zero());
         id.resize(n, 0);
-        body.resize(n, -1);
+        material.resize(n, 0);
     }
 
     // Applies `f(array)` to every per-particle array, so that reordering cannot forget one.
     template <class F> void forEachArray(F&& f) {
-        f(pos); f(vel); f(rho); f(p); f(mass); f(drho); f(acc); f(id); f(body);
+        f(pos); f(vel); f(rho); f(p); f(mass); f(drho); f(acc); f(id); f(material);
     }
 };
 

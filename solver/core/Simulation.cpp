@@ -98,7 +98,7 @@ template <int D>
 Simulation<D>::Simulation(const CaseSetup& setup, Particles<D> particles, const Box<D>& grid, double time, long step) :
     setup_(setup), particles_(std::move(particles)), grid_(grid),
     kernel_(caseKernel(setup, D)),
-    eos_(setup.physics.equationOfState()),
+    eos_(setup.physics.equationsOfState()),
     // Frozen geometry is exact for the whole advection step; updated geometry needs a skin that the particles
     // cannot cross within a step (dual criteria: |v| dt_ad <= 0.25 h, checked after every sub-step).
     neighbours_(grid, kernel_.support() + (setup.schemes.geometry == GeometryMode::updated ? 0.5 * kernel_.h() : 0.0)),
@@ -108,7 +108,7 @@ Simulation<D>::Simulation(const CaseSetup& setup, Particles<D> particles, const 
     for (int k = 0; k < D; ++k) gravity_[k] = setup.physics.gravity[k];
     // The walls' velocities are the case's (constant/physicalProperties), not the written times'.
     for (std::size_t w = particles_.nFluid; w < particles_.size(); ++w) {
-        const auto& wall = setup.physics.walls.at(static_cast<std::size_t>(particles_.body[w]));
+        const auto& wall = setup.physics.walls.at(static_cast<std::size_t>(particles_.material[w]));
         for (int k = 0; k < D; ++k) particles_.vel[w][k] = wall.velocity[k];
     }
     updateFromDensity();
@@ -117,13 +117,12 @@ Simulation<D>::Simulation(const CaseSetup& setup, Particles<D> particles, const 
 
 template <int D> template <class Update> void Simulation<D>::watch(const Update& update) {
     const auto& P = particles_;
-    const double rho0 = setup_.physics.rho0;
     const Watch w = tbb::parallel_reduce(
         tbb::blocked_range<std::size_t>(0, P.nFluid), Watch{},
         [&](const auto& r, Watch acc) {
             for (std::size_t i = r.begin(); i != r.end(); ++i) {
                 update(i);
-                const double speed = P.vel[i].norm(), error = std::abs(P.rho[i] / rho0 - 1.0);
+                const double speed = P.vel[i].norm(), error = std::abs(P.rho[i] / eosOf(i).rho0() - 1.0);
                 if (!std::isfinite(speed) || !std::isfinite(error)) {   // NaN compares false below: caught here
                     acc.firstNonFinite = std::min(acc.firstNonFinite, i);
                     continue;
@@ -151,7 +150,7 @@ template <int D> void Simulation<D>::updateFromDensity() {
     auto& P = particles_;
     volume_.resize(P.size());
     forEach(P.size(), [&](std::size_t i) {
-        if (i < P.nFluid) P.p[i] = eos_.pressure(P.rho[i]);
+        if (i < P.nFluid) P.p[i] = eosOf(i).pressure(P.rho[i]);
         volume_[i] = P.mass[i] / P.rho[i];
     });
 }
@@ -169,7 +168,7 @@ template <int D> double Simulation<D>::acousticStepSize() const {
 }
 
 template <int D> double Simulation<D>::acousticLimit() const {
-    return setup_.schemes.acousticCFL * kernel_.h() / (eos_.c0() + stats_.maxSpeed);
+    return setup_.schemes.acousticCFL * kernel_.h() / (setup_.physics.maxSoundSpeed() + stats_.maxSpeed);
 }
 
 template <int D> void Simulation<D>::refreshNeighbours() {
@@ -280,12 +279,12 @@ template <int D> void Simulation<D>::acousticStep(double dt) {
 template <int D> template <class Geometry> void Simulation<D>::acousticStep(double dt, const Geometry& geometry) {
     auto& P = particles_;
     const std::size_t n = P.nFluid;
-    const PairInputs<D> in{P, volume_.data(), accPrior_.data(), neighbours_, eos_, wallModel(),
+    const PairInputs<D> in{P, volume_.data(), accPrior_.data(), neighbours_, fluidStates(), wallModel(),
                            setup_.schemes.divergenceCorrection ? correction_.data() : nullptr, gravity_};
 
     forEach(n, [&](std::size_t i) {
         P.rho[i] += 0.5 * dt * P.drho[i];
-        P.p[i] = eos_.pressure(P.rho[i]);
+        P.p[i] = eosOf(i).pressure(P.rho[i]);
         volume_[i] = P.mass[i] / P.rho[i];
         P.pos[i] += 0.5 * dt * P.vel[i];
     });
@@ -304,7 +303,7 @@ template <int D> template <class Geometry> void Simulation<D>::acousticStep(doub
 
     watch([&](std::size_t i) {
         P.rho[i] += 0.5 * dt * P.drho[i];
-        P.p[i] = eos_.pressure(P.rho[i]);     // written and probed with the density it belongs to
+        P.p[i] = eosOf(i).pressure(P.rho[i]);     // written and probed with the density it belongs to
         volume_[i] = P.mass[i] / P.rho[i];
     });
     ++stats_.acousticSteps;

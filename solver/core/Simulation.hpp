@@ -60,13 +60,16 @@ public:
     Particles<D>& mutableParticles() { return particles_; }
     const NeighbourSearch<D>& neighbours() const { return neighbours_; }
     const Kernel& kernel() const { return kernel_; }
-    const EquationOfState& eos() const { return eos_; }
+    // The equation of state of each fluid, and of particle i (by its material).
+    const std::vector<EquationOfState>& equationsOfState() const { return eos_; }
+    const EquationOfState& eosOf(std::size_t i) const { return eos_[static_cast<std::size_t>(particles_.material[i])]; }
+    FluidStates fluidStates() const { return {eos_.data(), eos_.size() > 1 ? particles_.material.data() : nullptr}; }
     const CaseSetup& setup() const { return setup_; }
     std::vector<Vec<D>>& priorAcceleration() { return accPrior_; }
     const std::vector<Vec<D>>& priorAcceleration() const { return accPrior_; }
     // The walls as the pair passes see them in this advection step.
     WallModel<D> wallModel() const {
-        return {&particles_, &eos_, accPrior_.data(), setup_.hasWalls ? wallNormal_.data() : nullptr};
+        return {&particles_, fluidStates(), accPrior_.data(), setup_.hasWalls ? wallNormal_.data() : nullptr};
     }
     std::vector<double>& scratch() { return scratch_; }
     // Pressure and volume from the density, after anything changed the density.
@@ -89,7 +92,7 @@ private:
     Particles<D> particles_;
     Box<D> grid_;
     Kernel kernel_;
-    EquationOfState eos_;
+    std::vector<EquationOfState> eos_;   // one per fluid
     NeighbourSearch<D> neighbours_;
     std::vector<std::unique_ptr<Effect<D>>> effects_;
     std::vector<double> volume_;         // m / rho, updated with rho

@@ -21,7 +21,7 @@ constexpr double surfaceKernelSum = 0.95;
 
 template <int D, bool FreeSurface> class DensityReinitialisation : public Effect<D> {
 public:
-    DensityReinitialisation(const CaseSetup& s, const EffectDict& d) : rho0_(s.physics.rho0) {
+    DensityReinitialisation(const CaseSetup& s, const EffectDict& d) {
         if (FreeSurface && s.schemesDict.has("densitySummation") && s.schemesDict.getOr<bool>("densitySummation", true))
             d.fail("freeSurfaceReinitialisation",
                    "choose one of densitySummation (no free surface) and freeSurfaceReinitialisation");
@@ -36,7 +36,7 @@ public:
         next.resize(P.nFluid);
         tbb::parallel_for(tbb::blocked_range<std::size_t>(0, P.nFluid), [&](const auto& range) {
             for (std::size_t i = range.begin(); i != range.end(); ++i) {
-                const double rhoSum = summation(sim, i), rhoStar = P.rho[i];
+                const double rhoSum = summation(sim, i), rhoStar = P.rho[i], rho0_ = sim.eosOf(i).rho0();
                 if constexpr (FreeSurface) {
                     next[i] = rhoSum + std::max(0.0, rhoStar - rhoSum) * rho0_ / rhoStar;
                     if (rhoSum < surfaceKernelSum * rho0_) next[i] = std::max(next[i], rho0_);
@@ -48,9 +48,6 @@ public:
         std::copy(next.begin(), next.end(), P.rho.begin());
         sim.updateFromDensity();
     }
-
-private:
-    double rho0_;
 };
 
 template <int D> using FreeSurfaceReinitialisation = DensityReinitialisation<D, true>;

@@ -7,16 +7,21 @@
 #include <tbb/parallel_for.h>
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 namespace sluice {
 
 template <int D> class LaminarViscosity : public Effect<D> {
 public:
-    LaminarViscosity(const CaseSetup& s, const EffectDict&) : nu_(s.physics.nu), mu_(s.physics.rho0 * s.physics.nu) {
+    LaminarViscosity(const CaseSetup& s, const EffectDict&) : nu_(s.physics.maxViscosity()) {
+        for (const auto& f : s.physics.fluids) {
+            mu_.push_back(f.rho0 * f.nu);
+            names_.push_back(fmt::format("{}: nu = {} m2/s", f.name, f.nu));
+        }
         for (const auto& w : s.physics.walls) noSlip_.push_back(w.noSlip);
     }
     std::string name() const override { return "laminarViscosity"; }
-    std::string parameters() const override { return fmt::format("nu = {} m2/s", nu_); }
+    std::string parameters() const override { return fmt::format("{}", fmt::join(names_, ", ")); }
 
     double maxAdvectionStep(const Simulation<D>& sim) const override {
         const double h = sim.kernel().h();
@@ -36,19 +41,21 @@ public:
                 for (std::size_t k = ns.rowBegin(i); k < ns.rowEnd(i); ++k) {
                     const std::uint32_t j = list[k];
                     const bool wall = k >= ns.wallBegin(i);
-                    if (wall && !noSlip_[P.body[j]]) continue;
+                    if (wall && !noSlip_[P.material[j]]) continue;
                     const double r = ns.box().separation(P.pos[i], P.pos[j]).norm();
                     // A no-slip wall's mirrored velocity 2 v_w - v_i (WallModel) makes v_iw twice v_i - v_w.
                     const Vec<D> vij = wall ? Vec<D>(2.0 * (P.vel[i] - P.vel[j])) : Vec<D>(P.vel[i] - P.vel[j]);
                     sum += (P.mass[j] / P.rho[j] * W.dW(r) / (r + eps)) * vij;
                 }
-                acc[i] += 2.0 * mu_ / P.rho[i] * sum;
+                acc[i] += 2.0 * mu_[static_cast<std::size_t>(P.material[i])] / P.rho[i] * sum;
             }
         });
     }
 
 private:
-    double nu_, mu_;
+    double nu_;                      // the largest, for the time step
+    std::vector<double> mu_;         // per fluid; i's own (a mean between phases belongs to the multiphase model)
+    std::vector<std::string> names_;
     std::vector<bool> noSlip_;
 };
 
@@ -56,7 +63,7 @@ namespace {
 const RegisterEffect<LaminarViscosity> registered{{
     .name = "laminarViscosity",
     .description = "Morris' laminar viscosity (implied by a fluid's nu > 0)",
-    .implied = [](const CaseSetup& s) { return s.physics.nu > 0; }}};
+    .implied = [](const CaseSetup& s) { return s.physics.maxViscosity() > 0; }}};
 }
 
 } // namespace sluice

@@ -22,7 +22,8 @@ namespace sluice {
 
 template <int D> class WallFriction : public Effect<D> {
 public:
-    WallFriction(const CaseSetup& s, const EffectDict&) : nu_(s.physics.nu) {
+    WallFriction(const CaseSetup& s, const EffectDict&) {
+        for (const auto& f : s.physics.fluids) nu_.push_back(f.nu);
         for (const auto& w : s.physics.walls) {
             friction_.push_back(w.logLawFriction);
             if (w.logLawFriction) names_.push_back(w.name);
@@ -30,7 +31,8 @@ public:
     }
     std::string name() const override { return "wallFriction"; }
     std::string parameters() const override {
-        return fmt::format("law of the wall (Spalding), smooth, nu = {} m2/s, on {}", nu_, fmt::join(names_, ", "));
+        return fmt::format("law of the wall (Spalding), smooth, nu = {} m2/s, on {}", fmt::join(nu_, ", "),
+                           fmt::join(names_, ", "));
     }
 
     void applyWallStress(Simulation<D>& sim, const StepContext& step) override {
@@ -44,7 +46,7 @@ public:
                 Vec<D> s = Vec<D>::Zero();
                 for (std::size_t k = ns.wallBegin(i); k < ns.rowEnd(i); ++k) {
                     const std::uint32_t j = ns.neighbours()[k];
-                    if (!friction_[P.body[j]]) continue;
+                    if (!friction_[P.material[j]]) continue;
                     const Vec<D> d = ns.box().separation(P.pos[i], P.pos[j]);
                     const double r = d.norm();
                     if (r > 0) s -= (P.mass[j] / P.rho[j] * W.dW(r) / r) * d;
@@ -57,7 +59,7 @@ public:
                 Vec<D> vw = Vec<D>::Zero();
                 for (std::size_t k = ns.wallBegin(i); k < ns.rowEnd(i); ++k) {
                     const std::uint32_t j = ns.neighbours()[k];
-                    if (!friction_[P.body[j]]) continue;
+                    if (!friction_[P.material[j]]) continue;
                     const double height = ns.box().separation(P.pos[i], P.pos[j]).dot(n) - 0.5 * dx;
                     if (height < y) y = height, vw = P.vel[j];
                 }
@@ -68,7 +70,8 @@ public:
                 // y is exact on a flat wall. In a corner n is the bisector and y comes out short (0.21 dx for the
                 // corner particle), and a particle pressed into the wall has y < 0: both are held at dx/4. There,
                 // too, |s| exceeds a flat wall's, and the impulse is held to U: it stops i, never reverses it.
-                const double uTau = lawOfTheWall::frictionVelocity(U, std::max(y, 0.25 * dx), nu_);
+                const double uTau = lawOfTheWall::frictionVelocity(U, std::max(y, 0.25 * dx),
+                                                               nu_[static_cast<std::size_t>(P.material[i])]);
                 const double dv = std::min(2 * surface * uTau * uTau * dt, U);
                 P.vel[i] -= (dv / U) * along;
             }
@@ -76,7 +79,7 @@ public:
     }
 
 private:
-    double nu_;
+    std::vector<double> nu_;   // per fluid
     std::vector<bool> friction_;
     std::vector<std::string> names_;
 };

@@ -4,6 +4,8 @@
 // keeps the pressure of an enclosed flow positive, where negative pressure would let particles clump (tensile
 // instability); a free surface needs pb = 0. Inverses give the density of a wall state.
 #include <cmath>
+#include <cstddef>
+#include <cstdint>
 
 namespace sluice {
 
@@ -50,6 +52,15 @@ private:
     static double pow7(double x) { return pow6(x) * x; }
     EosType type_;
     double rho0_, c0_, background_;
+};
+
+// The equations of state of a case's fluids, as the pair loops look them up: particle i's is that of its material.
+// With one fluid `material` is null and every particle has the first: no per-pair lookup.
+struct FluidStates {
+    const EquationOfState* eos = nullptr;       // one per fluid
+    const std::int32_t* material = nullptr;     // per particle; null with one fluid
+
+    const EquationOfState& of(std::size_t i) const { return material ? eos[material[i]] : *eos; }
 };
 
 } // namespace sluice

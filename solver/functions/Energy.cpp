@@ -24,9 +24,9 @@ private:
         auto& out = this->csv(
             "energy.csv",
             fmt::format("# energy '{}': energy of the fluid (J{}): kinetic sum m |v|^2/2, potential -sum m g.x (g = {}), "
-                        "compressible sum m e(rho) with e(rho) = int_rho0^rho p/r^2 dr of the {} EOS, and their total; "
-                        "{}\n", this->name(), D == 2 ? " per m of depth" : "", pointText<D>(s.gravity()),
-                        s.eos().type() == EosType::linear ? "linear" : "Tait", this->sampling()),
+                        "compressible sum m e(rho) with e(rho) = int_rho0^rho p/r^2 dr of each particle's fluid's EOS, and "
+                        "their total; {}\n", this->name(), D == 2 ? " per m of depth" : "", pointText<D>(s.gravity()),
+                        this->sampling()),
             "time,kinetic,potential,compressible,total");
         const auto& P = s.particles();
         using Sums = Eigen::Vector3d;
@@ -36,7 +36,7 @@ private:
                 for (std::size_t i = r.begin(); i != r.end(); ++i) {
                     acc[0] += 0.5 * P.mass[i] * P.vel[i].squaredNorm();
                     acc[1] -= P.mass[i] * s.gravity().dot(P.pos[i]);
-                    acc[2] += P.mass[i] * s.eos().internalEnergy(P.rho[i]);
+                    acc[2] += P.mass[i] * s.eosOf(i).internalEnergy(P.rho[i]);
                 }
                 return acc;
             },

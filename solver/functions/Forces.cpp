@@ -74,10 +74,10 @@ private:
             tbb::blocked_range<std::size_t>(0, P.nFluid), Sums(Sums::Zero()),
             [&](const auto& r, Sums acc) {
                 for (std::size_t i = r.begin(); i != r.end(); ++i) {
-                    const PairState L{P.rho[i], P.p[i], s.eos().soundSpeed(P.rho[i])};
+                    const PairState L{P.rho[i], P.p[i], s.eosOf(i).soundSpeed(P.rho[i])};
                     for (std::size_t k = ns.wallBegin(i); k < ns.rowEnd(i); ++k) {
                         const std::uint32_t w = ns.neighbours()[k];
-                        if (P.body[w] != index_) continue;
+                        if (P.material[w] != index_) continue;
                         const Vec<D> separation = s.grid().separation(P.pos[i], P.pos[w]);
                         if (separation.squaredNorm() == 0) continue;
                         const auto g = pairGeometry(separation, s.kernel());

@@ -13,7 +13,7 @@ template <int D>
 Snapshot<D>::Snapshot(double time, const Particles<D>& particles, const Kernel& kernel, const Box<D>& grid,
                       const CaseSetup& setup, std::optional<WallModel<D>> solverWalls) :
     time_(time), particles_(particles), kernel_(kernel), grid_(grid), setup_(setup),
-    eos_(setup.physics.equationOfState()), walls_(solverWalls) {
+    eos_(setup.physics.equationsOfState()), walls_(solverWalls) {
     for (int k = 0; k < D; ++k) gravity_[k] = setup.physics.gravity[k];
 }
 
@@ -30,7 +30,7 @@ template <int D> const WallModel<D>& Snapshot<D>::walls() const {
         if (walls_) return;
         wallNormals(particles_, neighbours(), kernel_, wallNormal_);
         accPrior_.assign(particles_.nFluid, gravity_);
-        walls_ = WallModel<D>{&particles_, &eos_, accPrior_.data(), wallNormal_.data()};
+        walls_ = WallModel<D>{&particles_, fluidStates(), accPrior_.data(), wallNormal_.data()};
     });
     return *walls_;
 }

@@ -36,7 +36,9 @@ public:
     const Kernel& kernel() const { return kernel_; }
     const Box<D>& grid() const { return grid_; }              // for the minimum image on periodic axes
     const CaseSetup& setup() const { return setup_; }          // physics (gravity, rho0, EOS, walls), schemes, dx
-    const EquationOfState& eos() const { return eos_; }
+    // The equation of state of fluid particle i's fluid.
+    const EquationOfState& eosOf(std::size_t i) const { return fluidStates().of(i); }
+    FluidStates fluidStates() const { return {eos_.data(), eos_.size() > 1 ? particles_.material.data() : nullptr}; }
     const Vec<D>& gravity() const { return gravity_; }
     // Fluid rows with their fluid and wall neighbours within the kernel support.
     const NeighbourSearch<D>& neighbours() const;
@@ -53,7 +55,7 @@ private:
     const Kernel& kernel_;
     const Box<D>& grid_;
     const CaseSetup& setup_;
-    EquationOfState eos_;
+    std::vector<EquationOfState> eos_;   // one per fluid
     Vec<D> gravity_;
     // Built once even when threads ask at the same time (a parallel loop over stations or grid nodes).
     mutable std::once_flag neighboursBuilt_, fluidBuilt_, wallsBuilt_;

@@ -20,7 +20,7 @@ template <int D> struct PairInputs {
     const double* volume;                   // m / rho of every particle, kept current by the integrator
     const Vec<D>* accPrior;                 // per fluid particle: the acceleration without pressure
     const NeighbourSearch<D>& neighbours;
-    const EquationOfState& eos;
+    FluidStates eos;
     WallModel<D> wall;
     const Eigen::Matrix<double, D, D>* correction = nullptr;   // divergence correction B_i, when enabled
     Vec<D> gravity = Vec<D>::Zero();        // for the hydrostatic part of the continuity's pressure difference
@@ -60,12 +60,12 @@ inline Vec<D> momentum(const PairInputs<D>& in, const Scheme& scheme, const Geom
     const auto& ns = in.neighbours;
     const std::uint32_t* list = ns.neighbours();
     const Vec<D> vi = P.vel[i];
-    const PairState L{P.rho[i], P.p[i], in.eos.soundSpeed(P.rho[i])};
+    const PairState L{P.rho[i], P.p[i], in.eos.of(i).soundSpeed(P.rho[i])};
     Vec<D> sum = Vec<D>::Zero();
     for (std::size_t k = ns.rowBegin(i), end = ns.wallBegin(i); k < end; ++k) {
         const std::uint32_t j = list[k];
         const auto& g = geometry(i, k, j);
-        const PairState R{P.rho[j], P.p[j], in.eos.soundSpeed(P.rho[j])};
+        const PairState R{P.rho[j], P.p[j], in.eos.of(j).soundSpeed(P.rho[j])};
         const double UL = vi.dot(g.e), UR = P.vel[j].dot(g.e);
         sum += (in.volume[j] * scheme.P(L, R, UL, UR, g.r) * g.dW) * g.e;
     }
@@ -91,7 +91,8 @@ inline double continuityPass(const PairInputs<D>& in, const Scheme& scheme, cons
     const auto& ns = in.neighbours;
     const std::uint32_t* list = ns.neighbours();
     const Vec<D> vi = P.vel[i];
-    const PairState L{P.rho[i], P.p[i], in.eos.soundSpeed(P.rho[i])};
+    const EquationOfState& eosI = in.eos.of(i);
+    const PairState L{P.rho[i], P.p[i], eosI.soundSpeed(P.rho[i])};
     auto term = [&](const Vec<D>& e, const Vec<D>& vij, double UL, double UR, double J) {
         if constexpr (Corrected) {
             const Vec<D> Be = in.correction[i] * e;
@@ -104,8 +105,8 @@ inline double continuityPass(const PairInputs<D>& in, const Scheme& scheme, cons
     for (std::size_t k = ns.rowBegin(i), end = ns.wallBegin(i); k < end; ++k) {
         const std::uint32_t j = list[k];
         const auto& g = geometry(i, k, j);
-        const double hydrostatic = in.eos.rho0() * g.r * in.gravity.dot(g.e);   // p_j - p_i at rest
-        const PairState R{P.rho[j], P.p[j] - hydrostatic, in.eos.soundSpeed(P.rho[j])};
+        const double hydrostatic = eosI.rho0() * g.r * in.gravity.dot(g.e);   // p_j - p_i at rest
+        const PairState R{P.rho[j], P.p[j] - hydrostatic, in.eos.of(j).soundSpeed(P.rho[j])};
         const double UL = vi.dot(g.e), UR = P.vel[j].dot(g.e);
         sum += in.volume[j] * term(g.e, vi - P.vel[j], UL, UR, scheme.J(L, R, UL, UR)) * g.dW;
     }

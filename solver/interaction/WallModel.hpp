@@ -33,7 +33,7 @@ template <int D> inline PairGeometry<D> pairGeometry(const Vec<D>& separation, c
 
 template <int D> struct WallModel {
     const Particles<D>* particles = nullptr;
-    const EquationOfState* eos = nullptr;
+    FluidStates eos;                    // the wall state takes the EOS of the fluid particle it answers
     const Vec<D>* accPrior = nullptr;   // per fluid particle: the acceleration without pressure
     const Vec<D>* normal = nullptr;     // per fluid particle, into the fluid; null: reflect along e_iw
 
@@ -47,8 +47,9 @@ template <int D> struct WallModel {
     // The mirrored state: p_w = p_i + rho_i r max(0, (a_i - a_w) . e_iw), its density from the EOS.
     PairState state(std::size_t i, std::size_t w, const PairState& L, const Vec<D>& e, double r) const {
         const double pw = L.p + L.rho * r * std::max(0.0, (accPrior[i] - particles->acc[w]).dot(e));
-        const double rhow = eos->density(pw);
-        return {rhow, pw, eos->soundSpeed(rhow)};
+        const EquationOfState& fluid = eos.of(i);
+        const double rhow = fluid.density(pw);
+        return {rhow, pw, fluid.soundSpeed(rhow)};
     }
     // The pair pressure P_iw of the momentum equation, dv_i/dt += V_w P_iw / rho_i W'(r) e_iw.
     template <class Scheme>

@@ -133,7 +133,7 @@ vtkSmartPointer<Array> scalarArray(const char* name, const std::vector<T>& v) {
 template <int D> void writeParticles(const fs::path& file, const Particles<D>& P) {
     const std::size_t n = P.size();
     for (std::size_t m : {P.vel.size(), P.rho.size(), P.p.size(), P.mass.size(), P.drho.size(), P.acc.size(),
-                          P.id.size(), P.body.size()})
+                          P.id.size(), P.material.size()})
         if (m != n)
             throw std::runtime_error(fmt::format("{}: cannot write particle arrays of different lengths",
                                                  file.string()));
@@ -165,7 +165,7 @@ template <int D> void writeParticles(const fs::path& file, const Particles<D>& P
     pd->AddArray(scalarArray<vtkDoubleArray>("mass", P.mass));
     pd->AddArray(scalarArray<vtkDoubleArray>("drhodt", P.drho));
     pd->AddArray(scalarArray<vtkTypeInt64Array>("id", P.id));
-    pd->AddArray(scalarArray<vtkIntArray>("body", P.body));
+    pd->AddArray(scalarArray<vtkIntArray>("material", P.material));
     pd->AddArray(scalarArray<vtkUnsignedCharArray>("kind", kind));
 
     vtkNew<vtkXMLPolyDataWriter> writer;
@@ -239,6 +239,7 @@ public:
         throw CaseError(fmt::format("{}: {}", name_, message));
     }
 
+    bool has(const char* name) const { return poly_->GetPointData()->GetArray(name) != nullptr; }
     vtkDataArray* points() const { return checked(poly_->GetPoints()->GetData(), "points", 3); }
 
     vtkDataArray* array(const char* name, int components, bool integral = false) const {
@@ -305,7 +306,13 @@ template <int D> Particles<D> readParticles(const ParticleFile& file, std::size_
     file.scalars("mass", P.mass);
     file.scalars("drhodt", P.drho);
     file.integers("id", P.id);
-    file.integers("body", P.body);
+    // Times written before particles carried their material have `body`, -1 for the fluid: their one fluid.
+    if (file.has("material") || !file.has("body")) {
+        file.integers("material", P.material);
+    } else {
+        file.integers("body", P.material);
+        for (auto& m : P.material) m = std::max(m, 0);
+    }
 
     std::vector<unsigned char> kind;
     file.integers("kind", kind);

@@ -89,11 +89,11 @@ void hydrostaticSetUp(cases::TestCase& c, int n) {
 std::vector<double> hydrostaticErrors(const cases::TestCase& c, int n) {
     const auto s = c.latest<2>();
     const PhysicalProperties physics = PhysicalProperties::read(c.dir());
-    const double g = 1.0, dx = tankH / n, scale = physics.rho0 * g * tankH;
+    const double g = 1.0, dx = tankH / n, rho0 = physics.fluids.at(0).rho0, scale = rho0 * g * tankH;
     double sum = 0;
     int count = 0;
     for (std::size_t i = 0; i < s.particles.nFluid; ++i)
-        if (s.particles.pos[i].y() < dx) sum += s.particles.p[i] - physics.rho0 * g * (tankH - s.particles.pos[i].y()), ++count;
+        if (s.particles.pos[i].y() < dx) sum += s.particles.p[i] - rho0 * g * (tankH - s.particles.pos[i].y()), ++count;
     return {std::abs(sum / count) / scale};
 }
 

@@ -93,8 +93,8 @@ Outcome runOne(const std::string& text, int target, std::string* message) {
         case physicalProperties: {
             const PhysicalProperties pp =
                 CaseSetup::parse(d, Dict::parse("interaction: { scheme: riemann }", "system/sphSchemes"), "fuzz-no-case").physics;
-            const auto eos = pp.equationOfState();     // needs c0 or Umax, which the reader checked
-            (void)eos.pressure(pp.rho0);
+            for (const auto& fluid : pp.fluids)        // needs c0 or Umax, which the reader checked
+                (void)fluid.equationOfState().pressure(fluid.rho0);
             (void)pp.referenceSpeed();
             for (const auto& w : pp.walls) (void)pp.wallIndex(w.name);
             break;

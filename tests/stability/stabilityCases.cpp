@@ -110,7 +110,7 @@ Measured run(const StabilityCase& c, bool full) {
     if (const auto at = tc.log().find(monitor); at != std::string::npos)
         m.closestInRun = std::stod(tc.log().substr(at + monitor.size()));
     const PhysicalProperties physics = PhysicalProperties::read(tc.dir());
-    const EquationOfState eos = physics.equationOfState();
+    const EquationOfState eos = physics.fluids.at(0).equationOfState();   // the cases have one fluid
     const Vec<2> g(physics.gravity[0], physics.gravity[1]);
     double e0 = 0;
     std::set<std::int64_t> escaped;   // by particle id
@@ -124,7 +124,7 @@ Measured run(const StabilityCase& c, bool full) {
             const double outside = std::max((c.containerLo - P.pos[i]).maxCoeff(), (P.pos[i] - c.containerHi).maxCoeff());
             m.farthestOut = std::max(m.farthestOut, outside / s.info.spacing);
             if (outside > 0.5 * s.info.spacing) escaped.insert(P.id[i]);
-            m.densityError = std::max(m.densityError, std::abs(P.rho[i] / physics.rho0 - 1));
+            m.densityError = std::max(m.densityError, std::abs(P.rho[i] / eos.rho0() - 1));
         }
         m.energyRise = std::max(m.energyRise, (totalEnergy(s, eos, g) - e0) / std::abs(e0));
         const Box<2> grid = caseGrid(physics, P, 2 * s.info.spacing);

@@ -23,11 +23,7 @@ constexpr double rho0 = 1000.0;
 CaseSetup makeSetup(double dx, KernelType kernel, double hOverDx) {
     CaseSetup s;
     s.physics.dimension = 2;
-    s.physics.fluidName = "water";
-    s.physics.rho0 = rho0;
-    s.physics.eos = EosType::linear;
-    s.physics.c0 = 20.0;
-    s.physics.nu = 0;
+    s.physics.fluids = {{.name = "water", .rho0 = rho0, .nu = 0, .eos = EosType::linear, .c0 = 20.0}};
     s.physics.gravity = {0, 0, 0};
     s.schemes.kernel = kernel;
     s.schemes.hOverDx = hOverDx;
@@ -60,7 +56,7 @@ std::map<std::int64_t, double> corrected(const CaseSetup& setup, const Particles
     for (std::size_t i = 0; i < P.nFluid; ++i) rho[P.id[i]] = P.rho[i];
     // Pressure follows the corrected density.
     for (std::size_t i = 0; i < P.nFluid; ++i)
-        EXPECT_DOUBLE_EQ(P.p[i], sim.eos().pressure(P.rho[i])) << "particle id " << P.id[i];
+        EXPECT_DOUBLE_EQ(P.p[i], sim.eosOf(i).pressure(P.rho[i])) << "particle id " << P.id[i];
     return rho;
 }
 
@@ -171,7 +167,7 @@ Particles<2> handMadeCluster(double dx) {
         P.mass[k] = rows[k].massFactor * rho0 * dx * dx;
         P.rho[k] = rows[k].rho;
         P.id[k] = static_cast<std::int64_t>(k);
-        P.body[k] = k < P.nFluid ? -1 : 0;
+        P.material[k] = 0;
     }
     return P;
 }
@@ -323,7 +319,7 @@ TEST(FreeSurfaceReinitialisation, FreeSurfaceHoldsNoTension) {
                 P.pos[k] = Vec<2>((i + 0.5) * dx, (j + 0.5) * dx);
                 P.mass[k] = rho0 * dx * dx;
                 P.rho[k] = pass == 0 ? rhoStar : rhoWall;
-                P.body[k] = pass == 0 ? -1 : 0;
+                P.material[k] = 0;
                 P.id[k] = static_cast<std::int64_t>(k);
             }
     ASSERT_EQ(k, P.size());

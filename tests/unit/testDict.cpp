@@ -207,8 +207,22 @@ TEST_F(CaseDirectory, ValidFilesRead) {
     EXPECT_FALSE(c.deltaT.has_value());
     write("constant/physicalProperties", "dimension: 2\n" + water);
     const PhysicalProperties p = PhysicalProperties::read(dir_);
-    EXPECT_EQ(p.fluidName, "water");
-    EXPECT_EQ(p.soundSpeed(), 20.0);
+    ASSERT_EQ(p.fluids.size(), 1u);
+    EXPECT_EQ(p.fluids[0].name, "water");
+    EXPECT_EQ(p.fluids[0].soundSpeed(), 20.0);
+}
+
+TEST_F(CaseDirectory, SeveralFluidsEachWithItsProperties) {
+    write("constant/physicalProperties", "dimension: 2\n" + water +
+                                         "  oil: { rho0: 900, nu: 1e-4, eos: { type: tait, c0: 30 } }\n");
+    const PhysicalProperties p = PhysicalProperties::read(dir_);
+    ASSERT_EQ(p.fluids.size(), 2u);
+    EXPECT_EQ(p.fluidIndex("oil"), 1);
+    EXPECT_EQ(p.fluids[1].rho0, 900.0);
+    EXPECT_EQ(p.fluids[1].nu, 1e-4);
+    EXPECT_EQ(p.fluids[1].eos, EosType::tait);
+    EXPECT_EQ(p.maxSoundSpeed(), 30.0);
+    EXPECT_EQ(p.maxViscosity(), 1e-4);
 }
 
 TEST_F(CaseDirectory, FrictionWallsSlip) {
@@ -350,10 +364,11 @@ TEST_F(CaseDirectory, PhysicalPropertiesErrors) {
               "constant/physicalProperties:1: key 'dimension': expected an integer, got '2.5'");
     EXPECT_EQ(physicsError("dimension: 2\n"), "constant/physicalProperties:1: missing key 'fluids'");
     EXPECT_EQ(physicsError("dimension: 2\nfluids:\n"), "constant/physicalProperties:2: key 'fluids': no value given");
-    EXPECT_EQ(physicsError("dimension: 2\n" + water + "  oil:\n    rho0: 900\n    eos: { type: linear, c0: 20 }\n"),
-              "constant/physicalProperties:3: exactly one fluid is supported, found 2 in 'fluids'");
+    EXPECT_EQ(physicsError("dimension: 2\n" + water + "  oil:\n    rho0: -900\n    eos: { type: linear, c0: 20 }\n"),
+              "constant/physicalProperties:7: key 'fluids.oil.rho0': must be positive, got -900");
     EXPECT_EQ(physicsError("dimension: 2\nfluids: {}\n"),
-              "constant/physicalProperties:2: exactly one fluid is supported, found 0 in 'fluids'");
+              "constant/physicalProperties:2: give at least one fluid, as 'water: { rho0: 1000, eos: { ... } }' in "
+              "'fluids'");
     EXPECT_EQ(physicsError("dimension: 2\nfluids:\n  water: 1000\n"),
               "constant/physicalProperties:3: key 'fluids.water': expected a dictionary ('{ key: value, ... }')");
     EXPECT_EQ(physicsError("dimension: 2\nfluids:\n  water: { eos: { type: linear, c0: 20 } }\n"),
@@ -405,7 +420,7 @@ TEST_F(CaseDirectory, PhysicalPropertiesWallErrors) {
               "constant/physicalProperties:7: key 'walls.tank.friction': unknown type 'rough'; valid types: none, "
               "logLaw");
     EXPECT_EQ(physicsError("dimension: 2\n" + water + "walls:\n  tank: { friction: logLaw }\n"),
-              "constant/physicalProperties:7: key 'walls.tank.friction': logLaw needs the fluid's viscosity 'nu' > 0");
+              "constant/physicalProperties:7: key 'walls.tank.friction': logLaw needs the fluids' viscosity 'nu' > 0 ('water')");
     EXPECT_EQ(physicsError("dimension: 2\n" + water + "walls:\n  tank: { noSlip: true, friction: logLaw }\n"),
               "constant/physicalProperties:7: key 'walls.tank.noSlip': a wall with 'friction: logLaw' slips: the log "
               "law gives its shear stress");

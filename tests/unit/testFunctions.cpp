@@ -35,8 +35,7 @@ CaseSetup setup2() {
     CaseSetup s;
     s.physics.dimension = 2;
     s.physics.gravity = {0, -g, 0};
-    s.physics.rho0 = rho0;
-    s.physics.c0 = c0;
+    s.physics.fluids = {{.name = "water", .rho0 = rho0, .c0 = c0}};
     s.physics.walls = {{"bottom", true}, {"left", true}, {"right", true}};
     s.dx = dx;
     s.hasWalls = true;
@@ -73,7 +72,7 @@ Particles<2> hydrostaticTank(double L, double H, const EquationOfState& eos) {
             P.pos[w] = {x, y};
             P.rho[w] = rho0;
             P.mass[w] = rho0 * dx * dx;
-            P.body[w] = bottom ? 0 : left ? 1 : 2;
+            P.material[w] = bottom ? 0 : left ? 1 : 2;
             P.id[w] = static_cast<std::int64_t>(w);
         }
     return P;
@@ -121,7 +120,7 @@ protected:
     }
     std::string errorOf(const std::string& yaml) {
         try {
-            sample("f", yaml, hydrostaticTank(0.4, 0.2, setup_.physics.equationOfState()));
+            sample("f", yaml, hydrostaticTank(0.4, 0.2, setup_.physics.fluids[0].equationOfState()));
         } catch (const CaseError& e) {
             return e.what();
         }
@@ -139,7 +138,7 @@ protected:
 // carries the solver's own hydrostatic error).
 TEST_F(Functions, ProbesReadTheHydrostaticPressure) {
     const double L = 1.0, H = 0.5;
-    const auto P = hydrostaticTank(L, H, setup_.physics.equationOfState());
+    const auto P = hydrostaticTank(L, H, setup_.physics.fluids[0].equationOfState());
     sample("probe", "{ type: probes, points: [[0.513, 0.1], [0.371, 0.237], [5, 5]], interval: 0.1 }", P);
     std::string columns;
     const auto row = lastRow("probe", "probes.csv", &columns);
@@ -158,7 +157,7 @@ TEST_F(Functions, ProbesReadTheHydrostaticPressure) {
 // moves, so a force mirrored otherwise (along e_iw) would differ.
 TEST_F(Functions, ForcesAreTheReactionToTheMomentumEquationsWallTerms) {
     const double L = 1.0, H = 0.5;
-    const auto eos = setup_.physics.equationOfState();
+    const auto eos = setup_.physics.fluids[0].equationOfState();
     auto P = hydrostaticTank(L, H, eos);
     for (std::size_t i = 0; i < P.nFluid; ++i) P.vel[i] = {0.05 * std::sin(7 * P.pos[i].y()), 0.03 * P.pos[i].x()};
     Vec<2> total = Vec<2>::Zero();
@@ -179,7 +178,7 @@ TEST_F(Functions, ForcesAreTheReactionToTheMomentumEquationsWallTerms) {
     const std::vector<Vec<2>> prior(P.nFluid, Vec<2>(0, -g));
     std::vector<Vec<2>> normals;
     wallNormals(P, ns, kernel, normals);
-    const PairInputs<2> in{P, volume.data(), prior.data(), ns, eos, {&P, &eos, prior.data(), normals.data()}};
+    const PairInputs<2> in{P, volume.data(), prior.data(), ns, {&eos}, {&P, {&eos}, prior.data(), normals.data()}};
     Vec<2> expected = Vec<2>::Zero();
     for (std::size_t i = 0; i < P.nFluid; ++i) {
         const Vec<2> a = momentum(in, RiemannScheme{{3.0, true}}, LiveGeometry<2, false>{P.pos.data(), &box, &kernel}, i);
@@ -194,7 +193,7 @@ TEST_F(Functions, ForcesAreTheReactionToTheMomentumEquationsWallTerms) {
 // On the bottom alone of still water the force is the hydrostatic pressure rho0 g H over the width L.
 TEST_F(Functions, ForceOnTheBottomIsTheHydrostaticLoad) {
     const double L = 1.0, H = 0.5;
-    const auto P = hydrostaticTank(L, H, setup_.physics.equationOfState());
+    const auto P = hydrostaticTank(L, H, setup_.physics.fluids[0].equationOfState());
     sample("bottom", "{ type: forces, body: bottom, interval: 0.1 }", P);
     const auto row = lastRow("bottom", "forces.csv");
     const double exact = rho0 * g * H * L;
@@ -213,7 +212,7 @@ TEST_F(Functions, ForceOnTheBottomIsTheHydrostaticLoad) {
 }
 
 TEST_F(Functions, SurgeFrontIsTheBlockEdgeAfterTheShift) {
-    const auto eos = setup_.physics.equationOfState();
+    const auto eos = setup_.physics.fluids[0].equationOfState();
     const double shift = 0.2371;
     Particles<2> P;
     addFluid(P, {shift, 0}, {shift + 0.5, 0.3}, eos, [](const Vec<2>&) { return rho0; });
@@ -242,7 +241,7 @@ TEST_F(Functions, SurgeFrontIsTheBlockEdgeAfterTheShift) {
 TEST_F(Functions, WaterHeightIsTheBlockHeight) {
     const double H = 0.3137;
     Particles<2> P;
-    const auto eos = setup_.physics.equationOfState();
+    const auto eos = setup_.physics.fluids[0].equationOfState();
     addFluid(P, {0, 0}, {0.6, H}, eos, [](const Vec<2>&) { return rho0; });
     const double top = P.pos[P.nFluid - 1].y() + dx / 2;   // the lattice's surface
     sample("gauges", "{ type: waterHeight, points: [[0.3], [0.111], [0.9]], interval: 0.1 }", P);
@@ -262,7 +261,7 @@ TEST_F(Functions, WaterHeightIsTheBlockHeight) {
 // trapezoidal rule at dx/2 across the surface layer).
 TEST_F(Functions, SampleGridFractionAndLinearPressure) {
     Particles<2> P;
-    const auto eos = setup_.physics.equationOfState();
+    const auto eos = setup_.physics.fluids[0].equationOfState();
     addFluid(P, {0, 0}, {0.6, 0.4}, eos, [](const Vec<2>&) { return rho0; });
     const auto linear = [](const Vec<2>& x) { return 100.0 + 2000.0 * x.x() - 500.0 * x.y(); };
     for (std::size_t i = 0; i < P.nFluid; ++i) P.p[i] = linear(P.pos[i]), P.vel[i] = {1.5, -0.25};
@@ -314,7 +313,7 @@ TEST_F(Functions, SampleGridFractionAndLinearPressure) {
 
 TEST_F(Functions, EnergyOfBlocksAtRestAndInUniformMotion) {
     Particles<2> P;
-    const auto eos = setup_.physics.equationOfState();
+    const auto eos = setup_.physics.fluids[0].equationOfState();
     addFluid(P, {0.1, 0.2}, {0.5, 0.6}, eos, [](const Vec<2>&) { return rho0; });
     double M = 0, potential = 0;
     for (std::size_t i = 0; i < P.nFluid; ++i) M += P.mass[i], potential += P.mass[i] * g * P.pos[i].y();

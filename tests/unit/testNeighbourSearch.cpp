@@ -229,7 +229,7 @@ template <int D> Particles<D> labelledParticles(const Layout<D>& L, unsigned see
         P.p[i] = 100 * u(rng);
         P.mass[i] = 1 + u(rng) * 0.5;
         P.drho[i] = u(rng);
-        P.body[i] = i < L.nFluid ? -1 : static_cast<std::int32_t>(i % 3);
+        P.material[i] = static_cast<std::int32_t>(i % 3);
     }
     return P;
 }
@@ -245,7 +245,7 @@ template <int D> void checkSortByCell(const Layout<D>& L, unsigned seed) {
     for (auto* sizes : {&P.vel, &P.acc}) ASSERT_EQ(sizes->size(), before.size());
     for (auto* sizes : {&P.rho, &P.p, &P.mass, &P.drho}) ASSERT_EQ(sizes->size(), before.size());
     ASSERT_EQ(P.id.size(), before.size());
-    ASSERT_EQ(P.body.size(), before.size());
+    ASSERT_EQ(P.material.size(), before.size());
 
     std::map<std::int64_t, std::size_t> original;
     for (std::size_t i = 0; i < before.size(); ++i) original[before.id[i]] = i;
@@ -266,7 +266,7 @@ template <int D> void checkSortByCell(const Layout<D>& L, unsigned seed) {
         EXPECT_EQ(P.p[i], before.p[j]);
         EXPECT_EQ(P.mass[i], before.mass[j]);
         EXPECT_EQ(P.drho[i], before.drho[j]);
-        EXPECT_EQ(P.body[i], before.body[j]);
+        EXPECT_EQ(P.material[i], before.material[j]);
     }
     EXPECT_TRUE(std::all_of(seen.begin(), seen.end(), [](bool s) { return s; }));
 

@@ -19,11 +19,8 @@ constexpr double rho0 = 1000.0, dx = 0.01;
 CaseSetup makeSetup(double distance, double restitution) {
     CaseSetup s;
     s.physics.dimension = 2;
-    s.physics.fluidName = "water";
-    s.physics.rho0 = rho0;
-    s.physics.eos = EosType::linear;
-    s.physics.c0 = 10.0;       // the reference speed c0 / 10 = 1 m/s, the speed of the pairs below
-    s.physics.nu = 0;
+    // c0 = 10: the reference speed c0 / 10 = 1 m/s, the speed of the pairs below.
+    s.physics.fluids = {{.name = "water", .rho0 = rho0, .nu = 0, .eos = EosType::linear, .c0 = 10.0}};
     s.physics.gravity = {0, 0, 0};
     if (distance > 0)
         s.schemesDict = Dict::parse(fmt::format("particleCollisions: {{ distance: {}, restitution: {} }}", distance,

@@ -46,7 +46,7 @@ TEST_F(Generator, TankWallsLieInTheirLayersOutsideTheInnerBox) {
         EXPECT_NEAR(layer, std::round(layer), 1e-9);
         EXPECT_LE(std::round(layer), 2.0);
         EXPECT_LT(y, 1.0);
-        EXPECT_EQ(P.body[w], 0);
+        EXPECT_EQ(P.material[w], 0);
     }
 }
 

@@ -63,7 +63,7 @@ template <class Scheme> void expectMomentumConserved(const Scheme& scheme) {
     const std::vector<Vec<D>> accPrior(P.size(), Vec<D>::Zero());
     std::vector<double> volume(P.size());
     for (std::size_t i = 0; i < P.size(); ++i) volume[i] = P.mass[i] / P.rho[i];
-    const PairInputs<D> in{P, volume.data(), accPrior.data(), search, eos, {&P, &eos, accPrior.data(), nullptr}};
+    const PairInputs<D> in{P, volume.data(), accPrior.data(), search, {&eos}, {&P, {&eos}, accPrior.data(), nullptr}};
     const LiveGeometry<D, false> geometry{P.pos.data(), &box, &W};
     Vec<D> total = Vec<D>::Zero(), scale = Vec<D>::Zero();
     for (std::size_t i = 0; i < P.size(); ++i) {
@@ -110,7 +110,7 @@ TEST(PairTerms, ContinuityKeepsHydrostaticWaterAtRest) {
     const std::vector<Vec<D>> accPrior(P.size(), Vec<D>(0, -g));
     std::vector<double> volume(P.size());
     for (std::size_t i = 0; i < P.size(); ++i) volume[i] = P.mass[i] / P.rho[i];
-    PairInputs<D> in{P, volume.data(), accPrior.data(), search, eos, {&P, &eos, accPrior.data(), nullptr}};
+    PairInputs<D> in{P, volume.data(), accPrior.data(), search, {&eos}, {&P, {&eos}, accPrior.data(), nullptr}};
     in.gravity = Vec<D>(0, -g);
     const LiveGeometry<D, true> geometry{P.pos.data(), &box, &W};
     const RiemannScheme scheme{{3.0, true}};
@@ -145,7 +145,7 @@ TEST(PairTerms, SlidingAlongAFreeSlipWallMeetsNoFriction) {
             P.pos[k] = Vec<D>((i + 0.5) * dx, -(l + 0.5) * dx);
             P.rho[k] = rho0;
             P.mass[k] = rho0 * dx * dx;
-            P.body[k] = 0;
+            P.material[k] = 0;
         }
     const Kernel W(KernelType::wendlandC2, D, 1.3 * dx);
     Box<D> box;
@@ -157,7 +157,7 @@ TEST(PairTerms, SlidingAlongAFreeSlipWallMeetsNoFriction) {
     std::vector<double> volume(P.size());
     for (std::size_t i = 0; i < P.size(); ++i) volume[i] = P.mass[i] / P.rho[i];
     const std::vector<Vec<D>> normal{Vec<D>(0, 1)};
-    PairInputs<D> in{P, volume.data(), accPrior.data(), search, eos, {&P, &eos, accPrior.data(), normal.data()}};
+    PairInputs<D> in{P, volume.data(), accPrior.data(), search, {&eos}, {&P, {&eos}, accPrior.data(), normal.data()}};
     const LiveGeometry<D, false> geometry{P.pos.data(), &box, &W};
     const RiemannScheme scheme{{3.0, true}};
     const Vec<D> atRest = momentum(in, scheme, geometry, 0);

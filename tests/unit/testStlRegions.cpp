@@ -83,7 +83,7 @@ TEST_F(Generator, StlWallLayersLieAtTheirDistancesOutsideAndInside) {
     std::size_t faceParticles = 0, obstacle = 0;
     for (std::size_t w = P.nFluid; w < P.size(); ++w) {
         const Vec<3>& x = P.pos[w];
-        if (P.body[w] == 1) {   // inside the obstacle, 0.05 or 0.15 deep
+        if (P.material[w] == 1) {   // inside the obstacle, 0.05 or 0.15 deep
             ++obstacle;
             const double depth = std::min((x - Vec<3>(0.2, 0.2, 0.2)).minCoeff(), (Vec<3>(0.8, 0.8, 0.8) - x).minCoeff());
             EXPECT_TRUE(std::abs(depth - 0.05) < 1e-6 || std::abs(depth - 0.15) < 1e-6) << x.transpose();

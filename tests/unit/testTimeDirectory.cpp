@@ -69,7 +69,7 @@ template <int D> TimeState<D> randomState(std::size_t n, std::size_t nFluid, boo
         P.mass[i] = randomDouble(rng);
         P.drho[i] = randomDouble(rng);
         P.id[i] = static_cast<std::int64_t>(rng());   // the whole 64-bit range: must not pass through a double
-        P.body[i] = i < nFluid ? -1 : static_cast<std::int32_t>(rng());
+        P.material[i] = static_cast<std::int32_t>(rng());
     }
     if (n > 0) {   // values that a text or float path would lose
         P.p[0] = -0.0;
@@ -122,7 +122,7 @@ template <int D> void expectSameState(const TimeState<D>& a, const TimeState<D>&
     expectSameBits(P.mass, Q.mass, "mass");
     expectSameBits(P.drho, Q.drho, "drho");
     expectSameBits(P.id, Q.id, "id");
-    expectSameBits(P.body, Q.body, "body");
+    expectSameBits(P.material, Q.material, "material");
     ASSERT_EQ(a.grid.has_value(), b.grid.has_value());
     if (a.grid) {
         for (int k = 0; k < D; ++k) {

@@ -26,11 +26,7 @@ double uPlusAt(double yPlus) {
 CaseSetup makeSetup(const std::array<double, 3>& wallVelocity) {
     CaseSetup s;
     s.physics.dimension = 2;
-    s.physics.fluidName = "water";
-    s.physics.rho0 = rho0;
-    s.physics.eos = EosType::linear;
-    s.physics.c0 = 20.0;
-    s.physics.nu = nu;
+    s.physics.fluids = {{.name = "water", .rho0 = rho0, .nu = nu, .eos = EosType::linear, .c0 = 20.0}};
     s.physics.gravity = {0, 0, 0};
     PhysicalProperties::Wall bed{"bed", false, wallVelocity};
     bed.logLawFriction = true;
@@ -60,7 +56,7 @@ Particles<2> flowOverBed(const std::function<Vec<2>(double)>& v) {
         }
     P.nFluid = P.size();
     for (int row = 0; row < 3; ++row)
-        for (int col = 0; col < 80; ++col) P.body[add((col + 0.5) * dx, -(row + 0.5) * dx)] = 0;
+        for (int col = 0; col < 80; ++col) P.material[add((col + 0.5) * dx, -(row + 0.5) * dx)] = 0;
     return P;
 }
 

@@ -34,6 +34,7 @@ template <int D> struct Seed {
     Vec<D> pos, vel;
     double rho;
     int body;   // < 0: fluid
+    int fluid;  // the fluid of a fluid particle (an index into physicalProperties fluids)
 };
 
 template <int D> void checkCount(const Dict& r, const Vec<D>& lo, const Vec<D>& hi, double dx) {
@@ -171,9 +172,9 @@ template <int D> std::vector<Vec<D>> tankWalls(const Dict& r, double dx, std::fu
 }
 
 template <int D>
-void setFluidState(const Dict& r, const PhysicalProperties& physics, const Vec<D>& g, double dx,
+void setFluidState(const Dict& r, const PhysicalProperties::Fluid& fluid, const Vec<D>& g, double dx,
                    std::vector<Seed<D>>& seeds, std::size_t first) {
-    const EquationOfState eos = physics.equationOfState();
+    const EquationOfState eos = fluid.equationOfState();
     if (r.has("velocity")) {
         const Vec<D> u = vec<D>(r.numbers("velocity", static_cast<std::size_t>(D)));
         for (std::size_t i = first; i < seeds.size(); ++i) seeds[i].vel = u;
@@ -188,7 +189,7 @@ void setFluidState(const Dict& r, const PhysicalProperties& physics, const Vec<D
             const double x = seeds[i].pos[0], y = seeds[i].pos[1];
             seeds[i].vel[0] = -U * std::cos(k * x) * std::sin(k * y);
             seeds[i].vel[1] = U * std::sin(k * x) * std::cos(k * y);
-            const double p = -0.25 * physics.rho0 * U * U * (std::cos(2 * k * x) + std::cos(2 * k * y));
+            const double p = -0.25 * fluid.rho0 * U * U * (std::cos(2 * k * x) + std::cos(2 * k * y));
             seeds[i].rho = eos.density(eos.backgroundPressure() + p);
         }
     }
@@ -200,7 +201,7 @@ void setFluidState(const Dict& r, const PhysicalProperties& physics, const Vec<D
         for (std::size_t i = first; i < seeds.size(); ++i) surface = std::max(surface, up.dot(seeds[i].pos));
         surface += 0.5 * dx;
         for (std::size_t i = first; i < seeds.size(); ++i)
-            seeds[i].rho = eos.density(eos.backgroundPressure() + physics.rho0 * gn * (surface - up.dot(seeds[i].pos)));
+            seeds[i].rho = eos.density(eos.backgroundPressure() + fluid.rho0 * gn * (surface - up.dot(seeds[i].pos)));
     }
 }
 
@@ -214,9 +215,9 @@ std::vector<Vec<D>> shapeRegion(const Dict& r, const std::string& type, const Ph
     if (int(isFluid) + int(isWall) + int(r.has("cut")) != 1)
         r.failHere("a region gives exactly one of 'fluid: NAME', 'wall: NAME' or 'cut: true'");
     if (r.has("cut") && !isCut) r.fail("cut", "a cut region says 'cut: true'");
-    if (isFluid && r.get<std::string>("fluid") != physics.fluidName)
+    if (isFluid && physics.fluidIndex(r.get<std::string>("fluid")) < 0)
         r.fail("fluid", fmt::format("no fluid '{}' in constant/physicalProperties; valid fluids: {}",
-                                    r.get<std::string>("fluid"), physics.fluidName));
+                                    r.get<std::string>("fluid"), physics.fluidNames()));
     if (isWall) body = wallBody(r, physics);
     if (!isFluid)
         for (const char* key : {"hydrostatic", "velocity", "initialFlow"})
@@ -294,8 +295,10 @@ template <int D> GeneratedCase<D> generateParticles(const fs::path& caseDir) {
         }
         if (points.empty()) r.fail("type", fmt::format("this {} region holds no lattice point at dx = {}", type, dx));
         const std::size_t first = seeds.size();
-        for (const auto& x : points) seeds.push_back({x, Vec<D>::Zero(), physics.rho0, body});
-        if (body < 0) setFluidState<D>(r, physics, g, dx, seeds, first);
+        const int fluid = body < 0 ? physics.fluidIndex(r.get<std::string>("fluid")) : 0;
+        const auto& properties = physics.fluids[static_cast<std::size_t>(fluid)];
+        for (const auto& x : points) seeds.push_back({x, Vec<D>::Zero(), properties.rho0, body, fluid});
+        if (body < 0) setFluidState<D>(r, properties, g, dx, seeds, first);
     }
     // Fluid first, each part in region order.
     std::stable_partition(seeds.begin(), seeds.end(), [](const Seed<D>& s) { return s.body < 0; });
@@ -309,14 +312,14 @@ template <int D> GeneratedCase<D> generateParticles(const fs::path& caseDir) {
     P.resize(seeds.size());
     P.nFluid = nFluid;
     const double volume = std::pow(dx, D);
-    const EquationOfState eos = physics.equationOfState();
+    const auto eos = physics.equationsOfState();
     for (std::size_t i = 0; i < seeds.size(); ++i) {
         P.pos[i] = seeds[i].pos;
         P.vel[i] = seeds[i].vel;
         P.rho[i] = seeds[i].rho;
         P.mass[i] = seeds[i].rho * volume;
-        P.p[i] = eos.pressure(seeds[i].rho);
-        P.body[i] = seeds[i].body;
+        P.material[i] = seeds[i].body < 0 ? seeds[i].fluid : seeds[i].body;
+        P.p[i] = eos[static_cast<std::size_t>(seeds[i].fluid)].pressure(seeds[i].rho);
         P.id[i] = static_cast<std::int64_t>(i);
     }
     seeds = {};
