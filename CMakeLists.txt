@@ -8,8 +8,14 @@ set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
-# Every executable in build/bin, where etc/RunFunctions finds them.
+# Every executable in build/bin, which etc/bashrc puts on PATH for a checkout.
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+# Installed, the executables find libsluice.so relative to themselves ($ORIGIN), so an installed tree runs
+# wherever it is moved; libraries from outside the system's directories (a VTK of its own) stay on the RPATH.
+include(GNUInstallDirs)
+set(SLUICE_INSTALL_LIBDIR ${CMAKE_INSTALL_LIBDIR}/sluice)
+set(CMAKE_INSTALL_RPATH "$ORIGIN/../${SLUICE_INSTALL_LIBDIR}")
+set(CMAKE_INSTALL_RPATH_USE_LINK_PATH ON)
 
 option(SLUICE_TESTS "Build the test suite" ON)
 option(SLUICE_BENCHMARKS "Build the benchmarks" ON)
@@ -43,3 +49,27 @@ endif()
 if(SLUICE_BENCHMARKS)
   add_subdirectory(benchmarks)
 endif()
+
+# cmake --install build --prefix P: OpenFOAM's layout in FHS places. The applications in P/bin, the library they
+# link in P/lib/sluice (private: nothing else links it), and P/share/sluice/{etc,tutorials}, where etc/bashrc
+# finds the rest from its own location. Tests and benchmarks are not installed.
+install(TARGETS sluiceSolver sluiceParticles sluicePostProcess sluiceListTimes RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(TARGETS sluice LIBRARY DESTINATION ${SLUICE_INSTALL_LIBDIR})
+install(FILES etc/bashrc etc/RunFunctions DESTINATION ${CMAKE_INSTALL_DATADIR}/sluice/etc)
+# The tutorials as committed: a run's output in the source tree (time directories, .pvd, logs) stays behind.
+install(DIRECTORY tutorials/ DESTINATION ${CMAKE_INSTALL_DATADIR}/sluice/tutorials USE_SOURCE_PERMISSIONS
+        REGEX "/tutorials/[^/]+/([0-9][^/]*|particles\\.pvd.*|log\\..*|postProcessing)$" EXCLUDE)
+
+# A Debian package of the installed tree: cpack -G DEB in build/. The runtime dependencies are read off the
+# shared libraries by dpkg-shlibdeps (libyaml-cpp, libtbb, libvtk9, libfmt, ...).
+set(CPACK_PACKAGE_NAME sluice)
+set(CPACK_PACKAGE_VENDOR "Sluice developers")
+set(CPACK_PACKAGE_CONTACT "Sluice developers <sluice@example.org>")
+set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "SPH solver for free-surface and internal flows (Riemann WCSPH)")
+set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
+set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
+set(CPACK_DEBIAN_PACKAGE_MAINTAINER "Sluice developers <sluice@example.org>")
+set(CPACK_DEBIAN_PACKAGE_SECTION science)
+set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS_PRIVATE_DIRS ${CMAKE_BINARY_DIR}/solver)
+include(CPack)

@@ -33,8 +33,9 @@ target_compile_definitions(physicsTests PRIVATE SLUICE_SOURCE_DIR="${PROJECT_SOU
 gtest_discover_tests(physicsTests PROPERTIES LABELS physics DISCOVERY_TIMEOUT 60)
 
 # The applications end to end: command line, case errors, a tutorial run.
+# The build tree and cmake are for the test of `cmake --install`.
 add_test(NAME applications COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/applications/testApplications.sh
-         $<TARGET_FILE_DIR:sluiceSolver> ${PROJECT_SOURCE_DIR})
+         $<TARGET_FILE_DIR:sluiceSolver> ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR} ${CMAKE_COMMAND})
 set_tests_properties(applications PROPERTIES LABELS applications)
 
 # Fuzzing of the case-dictionary readers: a deterministic mutation loop seeded with every tutorial's dictionaries

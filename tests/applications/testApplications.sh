@@ -1,9 +1,12 @@
 #!/usr/bin/env bash
 # The applications end to end: options, -listEffects, one-line case errors with a non-zero exit before any
-# work, and the hydrostaticTank2D tutorial through its Allrun (generator, solver, a .pvd indexing every time).
-# Usage: testApplications.sh BIN_DIR SOURCE_DIR
+# work, and the hydrostaticTank2D tutorial through its Allrun (generator, solver, a .pvd indexing every time):
+# in the checkout, copied out of it with the environment of etc/bashrc, and installed by cmake --install.
+# Usage: testApplications.sh BIN_DIR SOURCE_DIR BUILD_DIR CMAKE
 set -u
-bin=$(cd "$1" && pwd) src=$(cd "$2" && pwd)
+bin=$(cd "$1" && pwd) src=$(cd "$2" && pwd) build=$(cd "$3" && pwd) cmake=$4
+# The caller's Sluice environment (another installation's etc/bashrc) must not decide which tree is tested.
+unset SLUICE_ROOT SLUICE_ETC SLUICE_TUTORIALS SLUICE_BIN
 fails=0
 check() {   # check NAME CONDITION...
     local name=$1; shift
@@ -37,7 +40,8 @@ sed -i 's/^dx:.*/dx: -0.01/' "$work/bad/system/particleDict"
 check "a negative spacing is refused by sluiceParticles" \
     test $rc -ne 0 -a "$(cat "$work/err")" = "error: system/particleDict:2: key 'dx': must be positive, got -0.01"
 
-# The tutorial through Allrun, shortened; Allrun finds etc/ two levels up, as in the repository.
+# The tutorial through Allrun, shortened; without the environment Allrun finds etc/ two levels up, as in the
+# repository.
 mkdir -p "$work/tutorials"
 ln -s "$src/etc" "$work/etc"
 cp -r "$src/tutorials/hydrostaticTank2D" "$work/tutorials/tank"
@@ -58,6 +62,61 @@ pvdFilesExist() {
 check "every file the .pvd lists exists and holds pressure and velocity" pvdFilesExist
 (cd "$tank" && ./Allclean)
 check "Allclean removes the run's output" test ! -e "$tank/0" -a ! -e "$tank/particles.pvd" -a ! -e "$tank/log.sluice"
+
+# A tutorial copied out of the checkout, as a user copies one: sourced from another directory (twice), etc/bashrc
+# gives the environment that the copy's Allrun needs, and nothing else does.
+user=$work/user
+mkdir -p "$user/run"
+(
+    cd / || exit 1
+    export SLUICE_BUILD=$(dirname "$bin")
+    . "$src/etc/bashrc" && . "$src/etc/bashrc" || exit 1
+    printf '%s\n' "$PATH" >"$user/path"
+    printf '%s\n' "$SLUICE_ROOT" "$SLUICE_ETC" "$SLUICE_TUTORIALS" "$SLUICE_BIN" >"$user/env"
+    cp -r "$SLUICE_TUTORIALS/hydrostaticTank2D" "$user/run/myTank"
+    "$user/run/myTank/Allclean"     # the checkout's copy may hold a run of its own
+    sed -i 's/^endTime:.*/endTime: 1/; s/^writeInterval:.*/writeInterval: 0.5/' "$user/run/myTank/system/controlDict"
+    "$user/run/myTank/Allrun" >"$user/allrun" 2>&1
+); rc=$?
+check "a tutorial copied out of the checkout runs its Allrun with etc/bashrc sourced" test $rc -eq 0
+check "etc/bashrc of a checkout sets SLUICE_ROOT, SLUICE_ETC, SLUICE_TUTORIALS and SLUICE_BIN" \
+    test "$(cat "$user/env")" = "$(cd "$src" && pwd -P)"$'\n'"$(cd "$src/etc" && pwd -P)"$'\n'"$(cd "$src" && pwd -P)/tutorials"$'\n'"$bin"
+onceFirst() { [ "$(tr : '\n' <"$user/path" | grep -cxF "$bin")" -eq 1 ] && [ "$(cut -d: -f1 "$user/path")" = "$bin" ]; }
+check "sourcing etc/bashrc twice puts the build's bin on PATH once, first" onceFirst
+check "the copied tutorial writes its time directories" test -d "$user/run/myTank/0.5" -a -d "$user/run/myTank/1" \
+    -a "$(grep -c '<DataSet' "$user/run/myTank/particles.pvd" 2>/dev/null)" -eq 3
+env -i bash -c "$user/run/myTank/Allclean" >/dev/null 2>"$work/err"; rc=$?
+check "a copied tutorial without the environment says to source etc/bashrc" \
+    test $rc -ne 0 -a -d "$user/run/myTank/1" -a "$(grep -c 'source etc/bashrc of your Sluice installation first' "$work/err")" -eq 1
+
+# An installation: cmake --install to a prefix, then moved (nothing in it may name the build tree or the prefix
+# it was installed to), and used from a clean environment through its own etc/bashrc, as a user would.
+"$cmake" --install "$build" --prefix "$work/install" >"$work/installLog" 2>&1; rc=$?
+check "cmake --install succeeds" test $rc -eq 0
+mv "$work/install" "$work/moved"
+prefix=$(cd "$work/moved" && pwd -P)
+check "the four applications are installed, and no test or benchmark" \
+    test "$(ls "$prefix/bin" | tr '\n' ' ')" = "sluice sluiceListTimes sluiceParticles sluicePostProcess "
+check "etc/bashrc, RunFunctions and the tutorials lie under share/sluice" test -f "$prefix/share/sluice/etc/bashrc" \
+    -a -f "$prefix/share/sluice/etc/RunFunctions" -a -x "$prefix/share/sluice/tutorials/hydrostaticTank2D/Allrun"
+check "no run output of the checkout's tutorials is installed" \
+    test -z "$(find "$prefix/share/sluice/tutorials" -name 'log.*' -o -name '*.pvd' -o -name postProcessing -o -name '[0-9]*')"
+env -i HOME="$user" bash -c '
+    . "$1/share/sluice/etc/bashrc" || exit 1
+    for app in sluice sluiceParticles sluicePostProcess sluiceListTimes; do ldd "$(command -v $app)"; done >"$HOME/ldd"
+    printf "%s\n" "$SLUICE_ROOT" "$SLUICE_ETC" "$SLUICE_TUTORIALS" "$(command -v sluice)" >"$HOME/installedEnv"
+    cp -r "$SLUICE_TUTORIALS/hydrostaticTank2D" "$HOME/run/installedTank" || exit 1
+    sed -i "s/^endTime:.*/endTime: 1/; s/^writeInterval:.*/writeInterval: 0.5/" "$HOME/run/installedTank/system/controlDict"
+    "$HOME/run/installedTank/Allrun"' _ "$prefix" >"$user/installedAllrun" 2>&1; rc=$?
+check "an installed tutorial, copied, runs its Allrun in a clean environment with the installed etc/bashrc" test $rc -eq 0
+check "the installed etc/bashrc points at the installation" test "$(cat "$user/installedEnv")" = \
+    "$prefix"$'\n'"$prefix/share/sluice/etc"$'\n'"$prefix/share/sluice/tutorials"$'\n'"$prefix/bin/sluice"
+linksInstalledLibrary() {   # each of the four resolves libsluice.so in the moved tree, and every library
+    [ "$(grep -cF "libsluice.so => $prefix/lib/sluice/libsluice.so " "$user/ldd")" -eq 4 ] && ! grep -q "not found" "$user/ldd"
+}
+check "the installed applications link the installed libsluice.so (RPATH \$ORIGIN/../lib/sluice)" linksInstalledLibrary
+check "the installed tutorial writes its time directories" test -d "$user/run/installedTank/1" \
+    -a -s "$user/run/installedTank/log.sluice" -a "$(grep -c '<DataSet' "$user/run/installedTank/particles.pvd" 2>/dev/null)" -eq 3
 
 # A long run: SIGTERM writes the current time and stops; the .pvd stays valid.
 cp -r "$src/tutorials/hydrostaticTank2D" "$work/long"
