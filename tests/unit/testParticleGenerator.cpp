@@ -1,8 +1,12 @@
 // sluiceParticles' primitives: the fluid volume (count x dx^d) of a box, a circle and a sphere against the exact
-// volume, tank walls in the requested layers at the lattice's distances, the hydrostatic initial density, and
-// the one-line errors of system/particleDict.
+// volume, tank walls in the requested layers at the lattice's distances, the hydrostatic initial density, the
+// report of requested against filled extent and volume, a box's `fit: extent`, and the one-line errors of
+// system/particleDict.
 #include "GeneratorFixture.hpp"
 
+#include <fmt/format.h>
+
+#include <array>
 #include <cmath>
 #include <numbers>
 
@@ -90,7 +94,18 @@ TEST_F(Generator, ErrorsNameFileLineAndKey) {
               "'regions[0]'");
     EXPECT_EQ(error(2, "dx: 0.1\nregions:\n  - { type: box, fluid: water, file: a.stl, min: [0, 0], max: [1, 1] }\n"),
               "system/particleDict:3: key 'regions[0].file': unknown key; valid keys: type, fluid, wall, cut, layers, "
-              "side, hydrostatic, velocity, initialFlow, min, max");
+              "side, hydrostatic, velocity, initialFlow, fit, min, max");
+    EXPECT_EQ(error(2, "dx: 0.1\nregions:\n  - { type: box, fluid: water, fit: volume, min: [0, 0], max: [1, 1] }\n"),
+              "system/particleDict:3: key 'regions[0].fit': unknown type 'volume'; valid types: lattice, extent");
+    EXPECT_EQ(error(2, "dx: 0.1\nregions:\n  - { type: sphere, fluid: water, fit: extent, centre: [0, 0], radius: 1 }\n"),
+              "system/particleDict:3: key 'regions[0].fit': 'fit: extent' fills a box; a sphere keeps the lattice of "
+              "spacing dx (sluiceParticles reports the volume it fills)");
+    EXPECT_EQ(error(2, "dx: 0.1\nregions:\n" + box + "  - { type: box, wall: tank, fit: extent, layers: 2, side: inside, "
+                       "min: [0, 0], max: [1, 1] }\n"),
+              "system/particleDict:4: key 'regions[1].fit': wall layers lie at the spacing dx from the surface; "
+              "'fit: extent' fills a box");
+    EXPECT_EQ(error(2, "dx: 0.1\nregions:\n" + box + "  - { type: box, cut: true, fit: extent, min: [0, 0], max: [1, 1] }\n"),
+              "system/particleDict:4: key 'regions[1].fit': a cut region places no particle to fit");
 }
 
 TEST_F(Generator, LaterRegionsReplaceEarlierFluid) {
@@ -108,4 +123,113 @@ TEST_F(Generator, LaterRegionsReplaceEarlierFluid) {
     for (std::size_t i = 0; i < cut.particles.nFluid; ++i)
         EXPECT_GT((cut.particles.pos[i] - Vec<2>(0.5, 0.5)).norm(), 0.2);
     EXPECT_EQ(cut.particles.nFluid, 100u - 12u);   // the lattice points (0.05 + 0.1 k) within 0.2 of the centre
+}
+
+TEST_F(Generator, ReportsTheRequestedAndTheFilledExtentOfABox) {
+    // SPHERIC benchmark 2's column, 1.228 x 1 x 0.55 m at dx = 0.02 m: 61.4 and 27.5 spacings, so the lattice
+    // fills 1.22 and 0.56 m, +1.15 % of the volume.
+    write(3, "dx: 0.02\nregions:\n  - { type: box, fluid: water, min: [0, 0, 0], max: [1.228, 1, 0.55] }\n");
+    const auto c = generateParticles<3>(dir);
+    ASSERT_EQ(c.regions.size(), 1u);
+    const auto& r = c.regions[0];
+    EXPECT_TRUE(r.box);
+    EXPECT_FALSE(r.fitExtent);
+    EXPECT_EQ(r.line, 3u);
+    EXPECT_EQ(r.counts, (std::array<long, 3>{61, 50, 28}));
+    EXPECT_EQ(r.particles, 61u * 50u * 28u);
+    EXPECT_EQ(c.particles.nFluid, r.particles);
+    for (int a = 0; a < 3; ++a) EXPECT_EQ(r.spacing[a], 0.02);
+    const Vec<3> requested(1.228, 1, 0.55), filled(1.22, 1, 0.56);
+    for (int a = 0; a < 3; ++a) {
+        EXPECT_DOUBLE_EQ(r.requestedExtent[a], requested[a]);
+        EXPECT_NEAR(r.filledExtent[a], filled[a], 1e-12);
+    }
+    EXPECT_DOUBLE_EQ(r.requestedVolume, 1.228 * 0.55);
+    EXPECT_NEAR(r.filledVolume, 61 * 50 * 28 * 8e-6, 1e-12);
+    const std::string line = describe(r);
+    EXPECT_NE(line.find("Region 0 (line 3): box, fluid water: 85400 particles (61 x 50 x 28)"), std::string::npos) << line;
+    EXPECT_NE(line.find("extent [1.228, 1, 0.55] requested, [1.22, 1, 0.56] filled"), std::string::npos) << line;
+    EXPECT_NE(line.find("volume 0.6754 m^3 requested, 0.6832 m^3 filled (+1.15 %); 'fit: extent' fills the box exactly"),
+              std::string::npos) << line;
+}
+
+TEST_F(Generator, FitExtentFillsTheBoxWithTheMassOfItsVolume) {
+    // The same column with `fit: extent`: 61 x 50 x 28 particles at spacings 1.228/61, 0.02 and 0.55/28 fill it to
+    // round-off, half a spacing from each face, and each carries rho times its own cell volume.
+    write(3, "dx: 0.02\nregions:\n  - { type: box, fluid: water, fit: extent, min: [0, 0, 0], max: [1.228, 1, 0.55] }\n");
+    const auto c = generateParticles<3>(dir);
+    const auto& r = c.regions[0];
+    const Vec<3> hi(1.228, 1, 0.55), s(1.228 / 61, 1.0 / 50, 0.55 / 28);
+    const double V = 1.228 * 0.55;
+    EXPECT_TRUE(r.fitExtent);
+    EXPECT_EQ(r.counts, (std::array<long, 3>{61, 50, 28}));
+    EXPECT_EQ(c.particles.nFluid, 61u * 50u * 28u);
+    for (int a = 0; a < 3; ++a) {
+        EXPECT_DOUBLE_EQ(r.spacing[a], s[a]);
+        EXPECT_NEAR(r.filledExtent[a], hi[a], 1e-14);
+    }
+    EXPECT_NEAR(r.filledVolume / V, 1.0, 1e-14);
+    const auto& P = c.particles;
+    long double mass = 0;   // a double sum of 85,400 terms would add up to 1e-11 of round-off by itself
+    Vec<3> lo = P.pos[0], top = P.pos[0];
+    for (std::size_t i = 0; i < P.nFluid; ++i) {
+        mass += P.mass[i];
+        lo = lo.cwiseMin(P.pos[i]);
+        top = top.cwiseMax(P.pos[i]);
+    }
+    EXPECT_NEAR(static_cast<double>(mass) / (1000 * V), 1.0, 1e-13);
+    for (int a = 0; a < 3; ++a) {
+        EXPECT_NEAR(lo[a], 0.5 * s[a], 1e-14);
+        EXPECT_NEAR(top[a], hi[a] - 0.5 * s[a], 1e-14);
+    }
+    EXPECT_NE(describe(r).find("(+0.00 %)"), std::string::npos) << describe(r);
+    EXPECT_EQ(describe(r).find("'fit: extent' fills"), std::string::npos) << describe(r);
+
+    // Hydrostatic: the free surface is the box's top, half the vertical spacing above the top particles, and
+    // each particle's mass is its density times its cell volume.
+    write(2, "dx: 0.02\nregions:\n  - { type: box, fluid: water, fit: extent, hydrostatic: true, min: [0, 0], "
+             "max: [1.228, 0.55] }\n");
+    const auto h = generateParticles<2>(dir);
+    const double cell = (1.228 / 61) * (0.55 / 28);
+    for (std::size_t i = 0; i < h.particles.nFluid; ++i) {
+        const double depth = 0.55 - h.particles.pos[i].y();
+        EXPECT_NEAR(h.particles.rho[i], 1000 + 1000 * 9.81 * depth / (20 * 20), 1e-9);
+        EXPECT_DOUBLE_EQ(h.particles.mass[i], h.particles.rho[i] * cell);
+    }
+}
+
+TEST_F(Generator, ReportsTheExactVolumeOfEachShapeAgainstTheFilledOne) {
+    // Requested: the shapes' exact volumes (areas in 2-D); filled: particles x dx^D. Wall layers, tanks and cuts
+    // report their counts only.
+    write(3, "dx: 0.01\nregions:\n  - { type: sphere, fluid: water, centre: [0.5, 0.5, 0.5], radius: 0.3 }\n"
+             "  - { type: cylinder, wall: obstacle, centre: [2, 0.5, 0], radius: 0.2, axis: z, length: 0.3 }\n");
+    const auto c3 = generateParticles<3>(dir);
+    ASSERT_EQ(c3.regions.size(), 2u);
+    EXPECT_DOUBLE_EQ(c3.regions[0].requestedVolume, 4.0 / 3.0 * std::numbers::pi * 0.027);
+    EXPECT_NEAR(c3.regions[0].filledVolume, c3.regions[0].particles * 1e-6, 1e-15);
+    EXPECT_EQ(c3.regions[0].particles, c3.particles.nFluid);
+    EXPECT_DOUBLE_EQ(c3.regions[1].requestedVolume, std::numbers::pi * 0.04 * 0.3);
+    EXPECT_EQ(c3.regions[1].particles, c3.particles.nWall());
+    EXPECT_FALSE(c3.regions[0].box);
+    const double change = 100 * (c3.regions[0].filledVolume / c3.regions[0].requestedVolume - 1);
+    EXPECT_NE(describe(c3.regions[0]).find(fmt::format("filled ({:+.2f} %)", change)), std::string::npos)
+        << describe(c3.regions[0]);
+
+    write(2, "dx: 0.1\nregions:\n  - { type: tank, wall: tank, min: [0, 0], max: [1, 1], layers: 3, open: [ymax] }\n"
+             "  - { type: polygon, fluid: water, points: [[0, 0], [0.96, 0], [0.96, 0.48], [0, 0.48]] }\n"
+             "  - { type: sphere, cut: true, centre: [0, 0], radius: 0.2 }\n");
+    const auto c2 = generateParticles<2>(dir);
+    ASSERT_EQ(c2.regions.size(), 3u);
+    EXPECT_EQ(c2.regions[0].layers, 3);
+    EXPECT_EQ(c2.regions[0].particles, 3u * 16u + 2u * 3u * 10u);
+    EXPECT_TRUE(std::isnan(c2.regions[0].requestedVolume));
+    EXPECT_EQ(describe(c2.regions[0]), "Region 0 (line 3): tank, wall tank: 108 particles in 3 layers around the "
+                                       "inner extent [1, 1] (count x dx), requested [1, 1]");
+    EXPECT_DOUBLE_EQ(c2.regions[1].requestedVolume, 0.96 * 0.48);   // the shoelace area
+    EXPECT_EQ(c2.regions[1].particles, 50u);   // the lattice points 0.05 + 0.1 k: 10 up to 0.95, 5 up to 0.45
+    EXPECT_NEAR(c2.regions[1].filledVolume, 0.5, 1e-12);
+    EXPECT_EQ(c2.regions[2].role, "cut");
+    EXPECT_EQ(c2.regions[2].particles, 3u);    // (0.05, 0.05), (0.15, 0.05), (0.05, 0.15)
+    EXPECT_EQ(c2.particles.nFluid, 47u);
+    EXPECT_EQ(describe(c2.regions[2]), "Region 2 (line 5): sphere, cut: removes 3 fluid particles");
 }

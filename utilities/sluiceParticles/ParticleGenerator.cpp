@@ -33,7 +33,16 @@ template <int D> Vec<D> vec(const std::vector<double>& v) {
 template <int D> struct Seed {
     Vec<D> pos, vel;
     double rho;
-    int body;   // < 0: fluid
+    int body;        // < 0: fluid
+    double volume;   // of the particle's lattice cell: its mass is rho volume
+};
+
+// What a region places: its points, the lattice's spacing along each axis (dx, or a box's extent over its count
+// with `fit: extent`) and the volume of each point's cell (dx^D, or the product of the spacings).
+template <int D> struct Placed {
+    std::vector<Vec<D>> points;
+    Vec<D> spacing;
+    double cellVolume;
 };
 
 template <int D> void checkCount(const Dict& r, const Vec<D>& lo, const Vec<D>& hi, double dx) {
@@ -107,6 +116,26 @@ std::vector<Vec<D>> shapePoints(const Vec<D>& lo, const std::array<long, D>& cou
     });
 }
 
+// `fit: extent`: count[a] points along axis a at lo + (k + 1/2) spacing[a], in the order of scanLattice (x
+// fastest).
+template <int D>
+std::vector<Vec<D>> fittedLattice(const Vec<D>& lo, const std::array<long, D>& count, const Vec<D>& spacing) {
+    long total = 1;
+    for (int a = 0; a < D; ++a) total *= count[a];
+    std::vector<Vec<D>> points(static_cast<std::size_t>(total));
+    tbb::parallel_for(tbb::blocked_range<long>(0, total), [&](const tbb::blocked_range<long>& range) {
+        for (long i = range.begin(); i != range.end(); ++i) {
+            long rest = i;
+            Vec<D>& x = points[static_cast<std::size_t>(i)];
+            for (int a = 0; a < D; ++a) {
+                x[a] = lo[a] + (static_cast<double>(rest % count[a]) + 0.5) * spacing[a];
+                rest /= count[a];
+            }
+        }
+    });
+    return points;
+}
+
 // The lattice over [lo, hi]: points from lo + dx/2 up to the last one not beyond hi.
 template <int D> std::array<long, D> latticeCount(const Vec<D>& lo, const Vec<D>& hi, double dx) {
     std::array<long, D> count;
@@ -136,8 +165,11 @@ int wallBody(const Dict& r, const PhysicalProperties& physics) {
     return body;
 }
 
-// A tank: `layers` of wall particles outside the box [min, max], but for its open faces.
-template <int D> std::vector<Vec<D>> tankWalls(const Dict& r, double dx, std::function<bool(const Vec<D>&)>& shell) {
+// A tank: `layers` of wall particles outside the box [min, max], but for its open faces. Its walls lie on the
+// lattice of spacing dx: `report` gets the inner extent they enclose against the requested one.
+template <int D>
+std::vector<Vec<D>> tankWalls(const Dict& r, double dx, std::function<bool(const Vec<D>&)>& shell,
+                              RegionReport<D>& report) {
     r.allowOnly({"type", "wall", "min", "max", "layers", "open"});
     const Vec<D> lo = vec<D>(r.numbers("min", static_cast<std::size_t>(D))), hi = vec<D>(r.numbers("max", static_cast<std::size_t>(D)));
     const int layers = r.getOr<int>("layers", 3);
@@ -167,12 +199,19 @@ template <int D> std::vector<Vec<D>> tankWalls(const Dict& r, double dx, std::fu
     };
     std::array<long, D> count;
     for (int a = 0; a < D; ++a) count[a] = std::llround((hi[a] - lo[a]) / dx) + 2 * layers;
+    report.layers = layers;
+    report.requestedExtent = hi - lo;
+    for (int a = 0; a < D; ++a) {
+        report.counts[static_cast<std::size_t>(a)] = count[a] - 2 * layers;
+        report.filledExtent[a] = static_cast<double>(count[a] - 2 * layers) * dx;
+    }
     return latticePoints<D>(outerLo, count, dx, shell);
 }
 
+// `placed` gives the spacing: the free surface of a hydrostatic region lies half a spacing above its top particles.
 template <int D>
-void setFluidState(const Dict& r, const PhysicalProperties& physics, const Vec<D>& g, double dx,
-                   std::vector<Seed<D>>& seeds, std::size_t first) {
+void setFluidState(const Dict& r, const PhysicalProperties& physics, const Vec<D>& g, double dx, bool fitExtent,
+                   const Vec<D>& spacing, std::vector<Seed<D>>& seeds, std::size_t first) {
     const EquationOfState eos = physics.equationOfState();
     if (r.has("velocity")) {
         const Vec<D> u = vec<D>(r.numbers("velocity", static_cast<std::size_t>(D)));
@@ -198,17 +237,19 @@ void setFluidState(const Dict& r, const PhysicalProperties& physics, const Vec<D
         const Vec<D> up = -g / gn;
         double surface = -1e300;
         for (std::size_t i = first; i < seeds.size(); ++i) surface = std::max(surface, up.dot(seeds[i].pos));
-        surface += 0.5 * dx;
+        // With `fit: extent` the spacing differs per axis: the one along gravity (weighted by the direction's
+        // cosines squared when gravity is not along an axis).
+        surface += fitExtent ? 0.5 * up.cwiseAbs2().dot(spacing) : 0.5 * dx;
         for (std::size_t i = first; i < seeds.size(); ++i)
             seeds[i].rho = eos.density(eos.backgroundPressure() + physics.rho0 * gn * (surface - up.dot(seeds[i].pos)));
     }
 }
 
 // A region of a shape type: removes the earlier fluid it claims from `seeds` and returns its lattice points
-// (none for a cut); `body` is the wall body, or -1 for fluid.
+// (none for a cut); `body` is the wall body, or -1 for fluid. `report` gets what it asked for and what it filled.
 template <int D>
-std::vector<Vec<D>> shapeRegion(const Dict& r, const std::string& type, const PhysicalProperties& physics, double dx,
-                            const fs::path& caseDir, std::vector<Seed<D>>& seeds, int& body) {
+Placed<D> shapeRegion(const Dict& r, const std::string& type, const PhysicalProperties& physics, double dx,
+                      const fs::path& caseDir, std::vector<Seed<D>>& seeds, int& body, RegionReport<D>& report) {
     r.allowOnly(shapeKeys(type));
     const bool isFluid = r.has("fluid"), isWall = r.has("wall"), isCut = r.getOr<bool>("cut", false);
     if (int(isFluid) + int(isWall) + int(r.has("cut")) != 1)
@@ -235,6 +276,17 @@ std::vector<Vec<D>> shapeRegion(const Dict& r, const std::string& type, const Ph
     } else if (r.has("side")) {
         r.fail("side", "needs 'layers: N' (without layers the wall fills the shape)");
     }
+    const bool fitExtent = r.choiceOr("fit", {"lattice", "extent"}, "lattice") == "extent";
+    if (fitExtent) {
+        if (type != "box")
+            r.fail("fit", fmt::format("'fit: extent' fills a box; a {} keeps the lattice of spacing dx (sluiceParticles "
+                                      "reports the volume it fills)", type));
+        if (isCut) r.fail("fit", "a cut region places no particle to fit");
+        if (layers > 0) r.fail("fit", "wall layers lie at the spacing dx from the surface; 'fit: extent' fills a box");
+    }
+    report.role = isFluid ? "fluid " + r.get<std::string>("fluid") : isWall ? "wall " + r.get<std::string>("wall") : "cut";
+    report.layers = layers;
+    report.fitExtent = fitExtent;
 
     const Shape<D> shape = readShape<D>(r, type, caseDir);
     const double thickness = layers * dx, band = clearance * dx;
@@ -247,10 +299,11 @@ std::vector<Vec<D>> shapeRegion(const Dict& r, const std::string& type, const Ph
     auto near = [&](const Vec<D>& x) {
         return ((x.array() >= shape.lo.array() - reach) && (x.array() <= shape.hi.array() + reach)).all();
     };
+    const double latticeCell = std::pow(dx, D);
     if (isCut) {
-        if (removeFluid(seeds, [&](const Vec<D>& x) { return near(x) && d(x) <= 0; }) == 0)
-            r.fail("cut", "this cut region removes no fluid particle");
-        return {};
+        report.particles = removeFluid(seeds, [&](const Vec<D>& x) { return near(x) && d(x) <= 0; });
+        if (report.particles == 0) r.fail("cut", "this cut region removes no fluid particle");
+        return {{}, Vec<D>::Constant(dx), latticeCell};
     }
     const auto count = latticeCount<D>(lo, hi, dx);
     if (outside) {
@@ -259,15 +312,83 @@ std::vector<Vec<D>> shapeRegion(const Dict& r, const std::string& type, const Ph
             const double s = d(x);
             return s > -band && s <= thickness + band;
         });
-        return shapePoints<D>(lo, count, dx, d, reach, [&](double s) { return s > 0 && s <= thickness; });
+        return {shapePoints<D>(lo, count, dx, d, reach, [&](double s) { return s > 0 && s <= thickness; }),
+                Vec<D>::Constant(dx), latticeCell};
     }
     removeFluid(seeds, [&](const Vec<D>& x) { return near(x) && d(x) < band; });
-    return shapePoints<D>(lo, count, dx, d, reach, [&](double s) { return s <= 0 && (layers == 0 || s >= -thickness); });
+    Placed<D> placed;
+    if (fitExtent) {
+        // The count nearest to extent / dx (at least one), and the spacing that makes it fill the extent.
+        const Vec<D> extent = shape.hi - shape.lo;
+        std::array<long, D> n;
+        for (int a = 0; a < D; ++a) {
+            n[a] = std::max(1L, std::lround(extent[a] / dx));
+            placed.spacing[a] = extent[a] / static_cast<double>(n[a]);
+        }
+        placed.points = fittedLattice<D>(shape.lo, n, placed.spacing);
+        placed.cellVolume = placed.spacing.prod();
+    } else {
+        placed = {shapePoints<D>(lo, count, dx, d, reach,
+                                 [&](double s) { return s <= 0 && (layers == 0 || s >= -thickness); }),
+                  Vec<D>::Constant(dx), latticeCell};
+    }
+    if (layers == 0) {
+        report.requestedVolume = shape.volume;
+        report.filledVolume = static_cast<double>(placed.points.size()) * placed.cellVolume;
+    }
+    if (type == "box" && layers == 0 && !placed.points.empty()) {
+        // The count along each axis from the points' span: a box's points form a full lattice.
+        Vec<D> first = placed.points.front(), last = placed.points.front();
+        for (const auto& x : placed.points) first = first.cwiseMin(x), last = last.cwiseMax(x);
+        report.box = true;
+        report.requestedExtent = shape.hi - shape.lo;
+        report.spacing = placed.spacing;
+        for (int a = 0; a < D; ++a) {
+            report.counts[static_cast<std::size_t>(a)] = std::lround((last[a] - first[a]) / placed.spacing[a]) + 1;
+            report.filledExtent[a] = static_cast<double>(report.counts[static_cast<std::size_t>(a)]) * placed.spacing[a];
+        }
+    }
+    return placed;
 }
 
 } // namespace
 
 int caseDimension(const fs::path& caseDir) { return PhysicalProperties::read(caseDir).dimension; }
+
+template <int D> std::string describe(const RegionReport<D>& r) {
+    std::string out = fmt::format("Region {} (line {}): {}, {}", r.index, r.line, r.type, r.role);
+    if (r.fitExtent) out += ", fit: extent";
+    if (r.role == "cut") return out + fmt::format(": removes {} fluid particles", r.particles);
+    out += fmt::format(": {} particles", r.particles);
+    if (r.layers > 0 && r.type == "tank")
+        return out + fmt::format(" in {} layers around the inner extent [{:.6g}] (count x dx), requested [{:.6g}]",
+                                 r.layers, fmt::join(r.filledExtent, ", "), fmt::join(r.requestedExtent, ", "));
+    if (r.layers > 0) return out + fmt::format(" in {} layers", r.layers);
+    if (r.box) {
+        out += fmt::format(" ({})", fmt::join(r.counts, " x "));
+        if (r.fitExtent) out += fmt::format(", spacing [{:.6g}]", fmt::join(r.spacing, ", "));
+    }
+    const char* what = D == 2 ? "area" : "volume";
+    const char* unit = D == 2 ? "m^2" : "m^3";
+    out += "\n    ";
+    if (r.box)
+        out += fmt::format("extent [{:.6g}] requested, [{:.6g}] filled (count x spacing); ",
+                           fmt::join(r.requestedExtent, ", "), fmt::join(r.filledExtent, ", "));
+    if (std::isnan(r.requestedVolume))
+        return out + fmt::format("{} filled {:.6g} {} (particles x dx^{}); the requested {} is not computed for an STL "
+                                 "section", what, r.filledVolume, unit, D, what);
+    const double change = 100 * (r.filledVolume / r.requestedVolume - 1);
+    out += fmt::format("{} {:.6g} {} requested, {:.6g} {} filled ({:+.2f} %)", what, r.requestedVolume, unit,
+                       r.filledVolume, unit, change);
+    // The lattice keeps the spacing and misses a box's extent; say how to keep its volume instead.
+    if (r.box && !r.fitExtent && ((r.filledExtent - r.requestedExtent).cwiseAbs().array() >
+                                  1e-9 * r.requestedExtent.cwiseAbs().array()).any())
+        out += "; 'fit: extent' fills the box exactly";
+    return out;
+}
+
+template std::string describe<2>(const RegionReport<2>&);
+template std::string describe<3>(const RegionReport<3>&);
 
 template <int D> GeneratedCase<D> generateParticles(const fs::path& caseDir) {
     const PhysicalProperties physics = PhysicalProperties::read(caseDir);
@@ -279,23 +400,35 @@ template <int D> GeneratedCase<D> generateParticles(const fs::path& caseDir) {
 
     if (!dict.has("regions")) dict.failHere("missing key 'regions' (a list of regions)");
     std::vector<Seed<D>> seeds;
+    std::vector<RegionReport<D>> reports;
     for (const Dict& r : dict.list("regions")) {
         const std::string type = r.choice("type", {"box", "sphere", "cylinder", "polygon", "stl", "tank"});
-        std::vector<Vec<D>> points;
+        RegionReport<D> report;
+        report.index = reports.size();
+        report.line = r.lineOf("type");
+        report.type = type;
+        Placed<D> placed{{}, Vec<D>::Constant(dx), std::pow(dx, D)};
         int body = -1;
         if (type == "tank") {
             body = wallBody(r, physics);
             std::function<bool(const Vec<D>&)> shell;
-            points = tankWalls<D>(r, dx, shell);
+            placed.points = tankWalls<D>(r, dx, shell, report);
             removeFluid(seeds, shell);
+            report.role = "wall " + r.get<std::string>("wall");
         } else {
-            points = shapeRegion<D>(r, type, physics, dx, caseDir, seeds, body);
-            if (points.empty() && r.getOr<bool>("cut", false)) continue;
+            placed = shapeRegion<D>(r, type, physics, dx, caseDir, seeds, body, report);
+            if (placed.points.empty() && r.getOr<bool>("cut", false)) {
+                reports.push_back(report);
+                continue;
+            }
         }
+        const auto& points = placed.points;
         if (points.empty()) r.fail("type", fmt::format("this {} region holds no lattice point at dx = {}", type, dx));
+        report.particles = points.size();
         const std::size_t first = seeds.size();
-        for (const auto& x : points) seeds.push_back({x, Vec<D>::Zero(), physics.rho0, body});
-        if (body < 0) setFluidState<D>(r, physics, g, dx, seeds, first);
+        for (const auto& x : points) seeds.push_back({x, Vec<D>::Zero(), physics.rho0, body, placed.cellVolume});
+        if (body < 0) setFluidState<D>(r, physics, g, dx, report.fitExtent, placed.spacing, seeds, first);
+        reports.push_back(report);
     }
     // Fluid first, each part in region order.
     std::stable_partition(seeds.begin(), seeds.end(), [](const Seed<D>& s) { return s.body < 0; });
@@ -305,16 +438,16 @@ template <int D> GeneratedCase<D> generateParticles(const fs::path& caseDir) {
 
     GeneratedCase<D> out;
     out.dx = dx;
+    out.regions = std::move(reports);
     auto& P = out.particles;
     P.resize(seeds.size());
     P.nFluid = nFluid;
-    const double volume = std::pow(dx, D);
     const EquationOfState eos = physics.equationOfState();
     for (std::size_t i = 0; i < seeds.size(); ++i) {
         P.pos[i] = seeds[i].pos;
         P.vel[i] = seeds[i].vel;
         P.rho[i] = seeds[i].rho;
-        P.mass[i] = seeds[i].rho * volume;
+        P.mass[i] = seeds[i].rho * seeds[i].volume;
         P.p[i] = eos.pressure(seeds[i].rho);
         P.body[i] = seeds[i].body;
         P.id[i] = static_cast<std::int64_t>(i);

@@ -4,7 +4,10 @@
 
 #include <fmt/format.h>
 
+#include <cmath>
+#include <limits>
 #include <memory>
+#include <numbers>
 
 namespace sluice {
 
@@ -54,13 +57,24 @@ Shape<3> stlShape3(const Dict& r, const fs::path& caseDir) {
             r.fail("file", fmt::format("{}: {}", file, e.what()));
         }
     }());
-    return {surface->lo(), surface->hi(), [surface](const Vec<3>& x) { return surface->signedDistance(x); }};
+    return {surface->lo(), surface->hi(), [surface](const Vec<3>& x) { return surface->signedDistance(x); },
+            surface->volume()};
 }
 
 Shape<2> polygonShape(const Dict& r, const std::string& key, std::vector<std::vector<Vec<2>>> loops) {
     try {
+        // The area of one loop by the shoelace formula; a set of loops (holes by the odd-even rule) is not
+        // summed here, as particleDict gives a polygon as one loop.
+        double area = std::numeric_limits<double>::quiet_NaN();
+        if (loops.size() == 1) {
+            double twice = 0;
+            const auto& loop = loops[0];
+            for (std::size_t k = 0; k < loop.size(); ++k)
+                twice += loop[k][0] * loop[(k + 1) % loop.size()][1] - loop[k][1] * loop[(k + 1) % loop.size()][0];
+            area = std::abs(0.5 * twice);
+        }
         auto polygon = std::make_shared<PolygonSet>(std::move(loops));
-        return {polygon->lo(), polygon->hi(), [polygon](const Vec<2>& x) { return polygon->signedDistance(x); }};
+        return {polygon->lo(), polygon->hi(), [polygon](const Vec<2>& x) { return polygon->signedDistance(x); }, area};
     } catch (const std::invalid_argument& e) {
         r.fail(key, e.what());
     }
@@ -93,7 +107,7 @@ Shape<2> stlShape2(const Dict& r, const fs::path& caseDir) {
 
 std::vector<std::string> shapeKeys(const std::string& type) {
     std::vector<std::string> keys = {"type", "fluid", "wall", "cut", "layers", "side",
-                                     "hydrostatic", "velocity", "initialFlow"};
+                                     "hydrostatic", "velocity", "initialFlow", "fit"};
     auto add = [&](std::initializer_list<const char*> more) { keys.insert(keys.end(), more.begin(), more.end()); };
     if (type == "box") add({"min", "max"});
     if (type == "sphere") add({"centre", "radius"});
@@ -110,7 +124,8 @@ template <int D> Shape<D> readShape(const Dict& r, const std::string& type, cons
         for (int k = 0; k < D; ++k)
             if (!(hi[k] > lo[k])) r.fail("max", fmt::format("must exceed min on every axis (axis {})", "xyz"[k]));
         const Vec<D> c = 0.5 * (lo + hi), half = 0.5 * (hi - lo);
-        return {lo, hi, [c, half](const Vec<D>& x) { return boxDistance<D>(Vec<D>((x - c).cwiseAbs() - half)); }};
+        return {lo, hi, [c, half](const Vec<D>& x) { return boxDistance<D>(Vec<D>((x - c).cwiseAbs() - half)); },
+                (hi - lo).prod()};
     }
     if (type == "polygon" || type == "stl") {
         if constexpr (D == 2) {
@@ -127,7 +142,8 @@ template <int D> Shape<D> readShape(const Dict& r, const std::string& type, cons
     const Vec<D> c = vec<D>(r.numbers("centre", n));
     const double radius = r.positive("radius");
     if (type == "sphere" || D == 2)   // a cylinder in 2-D is its circular section
-        return {c.array() - radius, c.array() + radius, [c, radius](const Vec<D>& x) { return (x - c).norm() - radius; }};
+        return {c.array() - radius, c.array() + radius, [c, radius](const Vec<D>& x) { return (x - c).norm() - radius; },
+                D == 2 ? std::numbers::pi * radius * radius : 4.0 / 3.0 * std::numbers::pi * std::pow(radius, 3)};
     const int a = r.choiceOr("axis", {"x", "y", "z"}, "z")[0] - 'x';
     const double length = r.positive("length");
     Vec<D> lo = c.array() - radius, hi = c.array() + radius;
@@ -140,7 +156,8 @@ template <int D> Shape<D> readShape(const Dict& r, const std::string& type, cons
                 // excess beyond the curved face and beyond the end faces
                 const Eigen::Vector2d q(d.norm() - radius, std::abs(along - 0.5 * length) - 0.5 * length);
                 return boxDistance<2>(q);
-            }};
+            },
+            std::numbers::pi * radius * radius * length};
 }
 
 template Shape<2> readShape<2>(const Dict&, const std::string&, const fs::path&);

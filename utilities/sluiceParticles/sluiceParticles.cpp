@@ -14,6 +14,8 @@ template <int D> int generate(const std::filesystem::path& caseDir) {
     sluice::TimeState<D> state{{0.0, 0, 0.0, generated.dx}, P, std::nullopt};
     sluice::writeTimeDirectory(caseDir, "0", state);
     sluice::writeSeries(caseDir);
+    // What each region asked for against what its particles fill: a lattice rarely fits a shape exactly.
+    for (const auto& region : generated.regions) fmt::print("{}\n", sluice::describe(region));
     fmt::print("sluiceParticles: {} fluid and {} wall particles, dx = {} m, written to {}\n", P.nFluid, P.nWall(),
                generated.dx, (caseDir / "0").string());
     return 0;
