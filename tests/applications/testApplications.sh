@@ -112,7 +112,11 @@ check "an installed tutorial, copied, runs its Allrun in a clean environment wit
 check "the installed etc/bashrc points at the installation" test "$(cat "$user/installedEnv")" = \
     "$prefix"$'\n'"$prefix/share/sluice/etc"$'\n'"$prefix/share/sluice/tutorials"$'\n'"$prefix/bin/sluice"
 linksInstalledLibrary() {   # each of the four resolves libsluice.so in the moved tree, and every library
-    [ "$(grep -cF "libsluice.so => $prefix/lib/sluice/libsluice.so " "$user/ldd")" -eq 4 ] && ! grep -q "not found" "$user/ldd"
+    local found=0 path
+    for path in $(sed -n 's/^[[:space:]]*libsluice\.so => \([^ ]*\) .*/\1/p' "$user/ldd"); do
+        [ "$(realpath "$path")" = "$prefix/lib/sluice/libsluice.so" ] && found=$((found + 1))
+    done
+    [ $found -eq 4 ] && ! grep -q "not found" "$user/ldd"
 }
 check "the installed applications link the installed libsluice.so (RPATH \$ORIGIN/../lib/sluice)" linksInstalledLibrary
 check "the installed tutorial writes its time directories" test -d "$user/run/installedTank/1" \
