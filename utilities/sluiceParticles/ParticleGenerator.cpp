@@ -208,7 +208,8 @@ std::vector<Vec<D>> tankWalls(const Dict& r, double dx, std::function<bool(const
     return latticePoints<D>(outerLo, count, dx, shell);
 }
 
-// `placed` gives the spacing: the free surface of a hydrostatic region lies half a spacing above its top particles.
+// `spacing` is the lattice's along each axis: a hydrostatic region's free surface lies half of it above its top
+// particles.
 template <int D>
 void setFluidState(const Dict& r, const PhysicalProperties& physics, const Vec<D>& g, double dx, bool fitExtent,
                    const Vec<D>& spacing, std::vector<Seed<D>>& seeds, std::size_t first) {
