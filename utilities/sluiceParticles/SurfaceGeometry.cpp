@@ -155,15 +155,20 @@ double signedVolume(vtkPolyData* poly) {
 
 } // namespace
 
-// One vtkImplicitPolyDataDistance per thread: its cell locator keeps search state and is not thread-safe.
-// Building one reads the shared surface, so building is serialised.
+// One vtkImplicitPolyDataDistance per thread: its cell locator keeps search state and is not thread-safe. Each
+// also reads its own copy of the surface: vtkDataSet::GetCell(id) returns a cell object the data set keeps, and
+// is not thread-safe. Evaluators sharing one surface gave a wrong distance now and then: 2-3 % of the fills of the
+// STL wall-layer test lost or gained a particle (300 of 300 right with the copies). Building one reads the shared
+// surface, so building is serialised.
 struct StlSurface::Evaluators {
     vtkSmartPointer<vtkPolyData> surface;
     std::mutex building;
     tbb::enumerable_thread_specific<vtkSmartPointer<vtkImplicitPolyDataDistance>> perThread{[this] {
         std::lock_guard lock(building);
+        auto own = vtkSmartPointer<vtkPolyData>::New();
+        own->DeepCopy(surface);
         auto d = vtkSmartPointer<vtkImplicitPolyDataDistance>::New();
-        d->SetInput(surface);
+        d->SetInput(own);
         return d;
     }};
 };
