@@ -27,6 +27,7 @@ add_executable(physicsTests
   physics/testRestart.cpp
   physics/testPostProcess.cpp
   physics/testStabilityMonitors.cpp
+  physics/testTestCase.cpp
 )
 target_link_libraries(physicsTests PRIVATE sluice sluiceParticleGenerator GTest::gtest_main)
 target_compile_definitions(physicsTests PRIVATE SLUICE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -57,13 +58,13 @@ target_compile_definitions(stabilityCases PRIVATE SLUICE_SOURCE_DIR="${PROJECT_S
 add_test(NAME stability COMMAND stabilityCases)
 set_tests_properties(stability PROPERTIES LABELS stability TIMEOUT 600)
 
-# Validation against experiments and exact solutions (tests/validation/reference): the short versions of the
-# validations that meet their bounds run here; tests/validation/runValidation runs all of them at full
-# resolution and writes the report with its plots (the square column's surge front misses its bounds: issue 4).
+# Validation against experiments and exact solutions (tests/validation/reference): the short versions of every
+# validation run here (35 s on two cores; the 0.6 m column's front at H/dx = 40 takes 4 s); tests/validation/runValidation
+# runs all of them at full resolution and writes the report with its plots.
 add_executable(validationCases validation/validationCases.cpp)
 target_link_libraries(validationCases PRIVATE sluice sluiceParticleGenerator GTest::gtest)
 target_compile_definitions(validationCases PRIVATE SLUICE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-add_test(NAME validation COMMAND validationCases -cases buchnerP1,hydrostatic,poiseuille,couette,taylorGreen -out ${CMAKE_BINARY_DIR}/validation-short)
+add_test(NAME validation COMMAND validationCases -cases martinMoyce,lobovsky,buchnerP1,hydrostatic,poiseuille,couette,taylorGreen -out ${CMAKE_BINARY_DIR}/validation-short)
 set_tests_properties(validation PROPERTIES LABELS validation TIMEOUT 1200)
 
 # What accuracy costs in time: tests/accuracy/runAccuracyCost runs the full study into docs/accuracy-cost; CI

@@ -122,8 +122,11 @@ std::vector<double> buchnerErrors(const cases::TestCase& c, int) {
     return {std::abs(bu::features(bu::smoothed(bu::simulated(c), peakWindow)).firstPeak / measured - 1)};
 }
 
-// ---- dam break, square column: the RMS deviation of the surge front from Martin & Moyce (1952) -----------------
-std::vector<double> squareColumnErrors(const cases::TestCase& c, int) { return {reference::squareColumn::front(c).rms}; }
+// ---- dam break, 0.6 m square column: the RMS deviation of the surge front from Lobovsky et al. (2014) -----------
+// The 0.6 m record replaced Martin & Moyce's 5.7 cm column, whose front lags any inviscid model at that scale
+// (issue 4). The error is taken at the record's own times, so it keeps the offset of the experiment's gate
+// release, which no resolution removes.
+std::vector<double> surgeFrontErrors(const cases::TestCase& c, int) { return {reference::lobovsky::compare(c).rms}; }
 
 const std::vector<StudyCase> studyCases = {
     {"taylorGreen", "taylorGreen2D", "L/dx", {25, 50, 100, 200}, {20, 40}, {"decayRate", "L2velocity"},
@@ -145,9 +148,10 @@ const std::vector<StudyCase> studyCases = {
      {"dam break 2H x H: |p1 / p1_exp - 1|, p1 the first pressure peak at P1 (T 2.4-3.2) of the probe averaged over "
       "0.05 T, against the mean of the two digitisations of Buchner (2002)"},
      [](cases::TestCase& c, int n) { reference::buchner::setUp(c, n, 3.3); }, buchnerErrors},
-    {"surgeFront", "damBreak2D", "a/dx", {10, 20, 40, 80}, {10, 20}, {"frontRMS"},
-     {"dam break, square column: RMS of Z - Z_exp over the measured T <= 3 (Martin & Moyce 1952), in column widths"},
-     [](cases::TestCase& c, int n) { reference::squareColumn::setUp(c, n, 3.0, reference::squareColumn::Walls::slip); }, squareColumnErrors},
+    {"surgeFront", "damBreak2D", "H/dx", {10, 20, 40, 80}, {10, 20}, {"frontRMS"},
+     {"dam break, 0.6 m square column: RMS of Z - Z_exp at the record's times t* = t sqrt(g/H) from the gate's first "
+      "motion, over its tip positions Z = x/H 1.1-2.65 (Lobovsky et al. 2014), in column heights"},
+     [](cases::TestCase& c, int n) { reference::lobovsky::setUp(c, n, 1.8); }, surgeFrontErrors},
 };
 
 struct Point {

@@ -11,6 +11,7 @@
 #include <fstream>
 #include <regex>
 #include <sstream>
+#include <stdexcept>
 
 namespace sluice::cases {
 
@@ -30,13 +31,17 @@ public:
 
     const std::filesystem::path& dir() const { return dir_; }
 
-    // Replaces the value of a top-level `key:` line of a case file.
+    // Replaces the value of a top-level `key:` line of a case file. A missing file or key throws: the stability,
+    // validation and accuracy runners are plain programs, where a GoogleTest assertion would only return from
+    // here and let the case run with the tutorial's value; in a GoogleTest test the exception fails the test.
     void set(const std::string& file, const std::string& key, const std::string& value) {
         std::ifstream in(dir_ / file);
+        if (!in) throw std::runtime_error("TestCase::set: cannot read " + file + " of " + dir_.string());
         std::stringstream text;
         text << in.rdbuf();
         const std::regex line("(^|\\n)" + key + ":[^\\n]*");
-        ASSERT_TRUE(std::regex_search(text.str(), line)) << "no key '" << key << "' in " << file;
+        if (!std::regex_search(text.str(), line))
+            throw std::runtime_error("TestCase::set: no top-level key '" + key + "' in " + file + " of " + dir_.string());
         std::ofstream(dir_ / file) << std::regex_replace(text.str(), line, "$1" + key + ": " + value);
     }
 

@@ -222,7 +222,7 @@ int main(int argc, char** argv) {
             return 2;
         }
     }
-    fmt::print("{:<30} {:>8} {:>7} {:>7} {:>6} {:>8} {:>13} {:>13} {:>8} {:>7}  {}\n", "case", "fluid", "t end", "steps",
+    fmt::print("{:<30} {:>8} {:>7} {:>7} {:>6} {:>8} {:>13} {:>13} {:>10} {:>7}  {}\n", "case", "fluid", "t end", "steps",
                "finite", "escaped", "max|drho|", "energy rise", "pair/dx", "wall s", "result");
     bool allPass = true;
     std::string closest, edges, failures;
@@ -240,10 +240,10 @@ int main(int argc, char** argv) {
             failed.push_back(fmt::format("stopped at t = {:.4g} s", m.end));
         const bool pass = failed.empty();
         allPass = allPass && pass;
-        fmt::print("{:<30} {:>8} {:>7.3g} {:>7} {:>6} {:>8} {:>5.3f} < {:<5.3g} {:>+5.0e} < {:<5.0e} {:>8.2f} {:>7.0f}  {}\n",
+        fmt::print("{:<30} {:>8} {:>7.3g} {:>7} {:>6} {:>8} {:>5.3f} < {:<5.3g} {:>+5.0e} < {:<5.0e} {:>4.2f} > {:<3} {:>7.0f}  {}\n",
                    c.name, m.particles, m.end, m.steps, m.finite ? "yes" : "NO", m.escaped, m.densityError,
-                   c.bounds.densityError, m.energyRise, c.bounds.energyRise, std::min(m.closestPair, m.closestInRun), m.wall,
-                   pass ? "pass" : "FAIL");
+                   c.bounds.densityError, m.energyRise, c.bounds.energyRise, std::min(m.closestPair, m.closestInRun),
+                   minimumPairDistance, m.wall, pass ? "pass" : "FAIL");
         std::fflush(stdout);
         if (!pass) failures += fmt::format("  {}: {}\n", c.name, fmt::join(failed, ", "));
         edges += fmt::format("  {}: {:+.2f} dx\n", c.name, m.farthestOut);
@@ -251,9 +251,15 @@ int main(int argc, char** argv) {
                                m.closestPair, m.closestToWall ? "fluid-wall" : "fluid-fluid", m.closestTime,
                                m.closestAt.x(), m.closestAt.y());
     }
-    fmt::print("\nclosest pair (pair/dx: the least over every advection step, from the solver's monitor; below: where,\n"
-               "of the written times):\n{}", closest);
-    fmt::print("\nfarthest past the walls' surfaces (through a wall: past +0.5 dx, the first wall layer):\n{}", edges);
+    // Which columns a row is judged by, and which are only reported: the run's size and cost say what ran, not
+    // whether it was stable, and the wall time varies with the machine's load.
+    fmt::print("\nbounded: t end (the case's end: a run that stops early fails), finite (yes), escaped (0), max|drho| and\n"
+               "energy rise (under the case's bounds), pair/dx (over 0.3). Report only, as what ran and what it cost: fluid\n"
+               "(particles), steps (advection), wall s (the machine's load varies it).\n");
+    fmt::print("\nclosest pair (report only: where it was; its bound is the table's pair/dx, the least over every advection\n"
+               "step from the solver's monitor; below: of the written times):\n{}", closest);
+    fmt::print("\nfarthest past the walls' surfaces (report only: its bound is the table's escaped, the particles past\n"
+               "+0.5 dx, the first wall layer):\n{}", edges);
     if (!failures.empty()) fmt::print("\nfailed:\n{}", failures);
     return allPass ? 0 : 1;
 }

@@ -6,12 +6,15 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <numbers>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -58,6 +61,27 @@ inline void setFunctions(cases::TestCase& c, const std::string& functions) {
     c.write("system/controlDict", text.substr(0, text.find("functions:")) + "functions:\n" + functions);
 }
 
+// ---- dam break, square column --------------------------------------------------------------------------------
+// The damBreak2D tutorial with a water column a x a at a/dx = n in the corner of a frictionless tank (or, with
+// `friction`, water of nu = 1e-6 m2/s on smooth walls with the law of the wall's shear stress), run to `end` s,
+// with `functions` as its function objects. Umax = 2 sqrt(g a), the frictionless front's speed, puts c0 at
+// 10 Umax.
+inline void squareColumnSetUp(cases::TestCase& c, double a, int n, double tankLength, double tankHeight, bool friction,
+                              double end, const std::string& functions) {
+    constexpr double g = 9.81;
+    c.write("system/particleDict", fmt::format("dx: {}\nregions:\n"
+                                               "  - {{ type: tank, wall: tank, min: [0, 0], max: [{}, {}], layers: 3 }}\n"
+                                               "  - {{ type: box, fluid: water, min: [0, 0], max: [{}, {}], hydrostatic: true }}\n",
+                                               a / n, tankLength, tankHeight, a, a));
+    c.write("constant/physicalProperties",
+            fmt::format("dimension: 2\ngravity: [0, -{}]\nfluids:\n  water: {{ rho0: 1000, nu: {}, Umax: {}, eos: {{ type: linear }} }}\n"
+                        "walls:\n  tank: {{ noSlip: false{} }}\n",
+                        g, friction ? 1e-6 : 0.0, 2 * std::sqrt(g * a), friction ? ", friction: logLaw" : ""));
+    c.set("system/controlDict", "endTime", fmt::format("{}", end));
+    c.set("system/controlDict", "writeInterval", fmt::format("{}", end));
+    setFunctions(c, functions);
+}
+
 // ---- dam break, square column: Martin & Moyce (1952), n^2 = 1 --------------------------------------------------
 namespace squareColumn {
 constexpr double a = 0.05715, g = 9.81;   // the experiment's column: a = 2.25 in
@@ -70,24 +94,13 @@ constexpr double heightStation = 0.1;   // x / a of the column-height gauge: off
 // stress of a smooth wall by the law of the wall.
 enum class Walls { slip, logLawFriction };
 
-// The damBreak2D tutorial with a column a x a at a/dx = n in a tank 8a x 2a (the record ends at Z = 5), run to
-// T = t sqrt(g/a) = Tend, with the surge front and the column height at the back wall sampled every 0.02 T.
-// Umax = 2 sqrt(g a), the front's speed, puts c0 at 10 Umax.
+// The column at a/dx = n in a tank 8a x 2a (the record ends at Z = 5), run to T = t sqrt(g/a) = Tend, with the
+// surge front and the column height at the back wall sampled every 0.02 T.
 inline void setUp(cases::TestCase& c, int n, double Tend, Walls walls) {
-    c.write("system/particleDict", fmt::format("dx: {}\nregions:\n"
-                                               "  - {{ type: tank, wall: tank, min: [0, 0], max: [{}, {}], layers: 3 }}\n"
-                                               "  - {{ type: box, fluid: water, min: [0, 0], max: [{}, {}], hydrostatic: true }}\n",
-                                               a / n, 8 * a, 2 * a, a, a));
-    const bool friction = walls == Walls::logLawFriction;
-    c.write("constant/physicalProperties",
-            fmt::format("dimension: 2\ngravity: [0, -{}]\nfluids:\n  water: {{ rho0: 1000, nu: {}, Umax: {}, eos: {{ type: linear }} }}\n"
-                        "walls:\n  tank: {{ noSlip: false{} }}\n",
-                        g, friction ? 1e-6 : 0.0, 2 * std::sqrt(g * a), friction ? ", friction: logLaw" : ""));
-    c.set("system/controlDict", "endTime", fmt::format("{}", Tend * timeScale()));
-    c.set("system/controlDict", "writeInterval", fmt::format("{}", Tend * timeScale()));
-    setFunctions(c, fmt::format("  front: {{ type: surgeFront, axis: x, interval: {0} }}\n"
-                                "  height: {{ type: waterHeight, points: [[{1}]], interval: {0} }}\n",
-                                0.02 * timeScale(), heightStation * a));
+    squareColumnSetUp(c, a, n, 8 * a, 2 * a, walls == Walls::logLawFriction, Tend * timeScale(),
+                      fmt::format("  front: {{ type: surgeFront, axis: x, interval: {0} }}\n"
+                                  "  height: {{ type: waterHeight, points: [[{1}]], interval: {0} }}\n",
+                                  0.02 * timeScale(), heightStation * a));
 }
 
 struct Front {
@@ -115,6 +128,76 @@ inline Front compared(const std::filesystem::path& csv, int column, const std::f
 inline Front front(const cases::TestCase& c) { return compared(c.dir() / "postProcessing/front/0/surgeFront.csv", 1, frontFile); }
 inline Front height(const cases::TestCase& c) { return compared(c.dir() / "postProcessing/height/0/waterHeight.csv", 1, heightFile); }
 } // namespace squareColumn
+
+// ---- dam break, square column at a large scale: Lobovsky et al. (2014), H = 600 mm, n^2 = 1 ----------------------
+// The record's tip position Z = x_tip / H from the upstream wall (its 1 + x/H, x from the gate) against
+// t* = t sqrt(g/H) from the gate's first motion; the tank's downstream wall is at Z = 2.683, 1.61 m from the
+// upstream one. The experiment lifts its gate at about 4.5 m/s; the simulation releases the column at t = 0.
+namespace lobovsky {
+constexpr double H = 0.6, g = 9.81, tankLength = 1.61;
+inline double timeScale() { return std::sqrt(H / g); }
+inline const std::filesystem::path frontFile = dataDir / "lobovsky2014_H600_front_secondary.csv";
+constexpr double wallZ = tankLength / H;   // 2.683
+// The gate's lower edge, lifted at about 4.5 m/s, clears the column's height 0.6 m after 0.133 s, t* = 0.54.
+// Until it has, the water above its edge is held; after, what differs from an instantaneous release is at most a
+// start later by that time: the record's front may lag the simulated one by 0 to 0.54 in t*, no more.
+constexpr double gateSpeed = 4.5;
+inline double gateClearance() { return H / gateSpeed / timeScale(); }
+
+// The column H x H at H/dx = n in the tank 1.61 m x 3H (the tutorial's height: the splash up the downstream wall
+// comes after the record ends), frictionless, run to t* = Tend with the surge front sampled every 0.01 t*.
+inline void setUp(cases::TestCase& c, int n, double Tend) {
+    squareColumnSetUp(c, H, n, tankLength, 3 * H, false, Tend * timeScale(),
+                      fmt::format("  front: {{ type: surgeFront, axis: x, interval: {} }}\n", 0.01 * timeScale()));
+}
+
+struct Comparison {
+    std::vector<double> T, Z;             // the simulated front, Z = x_front / H against t*
+    std::vector<double> TExp, ZExp, lag;  // the record's points compared, and t*_exp - t*_sim at their Z
+    double minLag = 0, maxLag = 0;        // of the points compared: the record's greatest lead (negative) and lag
+    double rms = 0;                       // RMS of Z_sim(t*_exp) - Z_exp over the points compared, in H
+    double Z1 = 0, speedExp = 0, speed = 0;   // the mean front speeds dZ/dt* from Z1 = Z_exp(gateClearance) to lastZ
+};
+
+// The time at which a rising series first reaches z (linear between samples); NaN if it never does.
+inline double firstReaching(const std::vector<double>& T, const std::vector<double>& Z, double z) {
+    for (std::size_t k = 1; k < T.size(); ++k)
+        if (Z[k - 1] < z && z <= Z[k]) return T[k - 1] + (T[k] - T[k - 1]) * (z - Z[k - 1]) / (Z[k] - Z[k - 1]);
+    return std::nan("");
+}
+
+// The record's points are compared from Z = 1.1 (0.1 H out: past the tip's first few particle spacings, where
+// the simulated front's definition jumps by dx/2 and the lag is a small distance over a slow start) until the
+// tip nears the downstream wall (Z < lastZ: the record's last points sit on the wall, where the simulated front
+// stops too).
+constexpr double firstZ = 1.1, lastZ = 2.65;
+
+inline Comparison compare(const cases::TestCase& c) {
+    Comparison out;
+    for (const auto& r : readCsv(c.dir() / "postProcessing/front/0/surgeFront.csv"))
+        out.T.push_back(r[0] / timeScale()), out.Z.push_back(r[1] / H);
+    std::vector<double> recordT, recordZ;
+    for (const auto& r : readCsv(frontFile)) recordT.push_back(r[0]), recordZ.push_back(r[1]);
+    double sum2 = 0;
+    for (std::size_t k = 0; k < recordT.size(); ++k) {
+        if (recordZ[k] < firstZ || recordZ[k] >= lastZ) continue;
+        // A simulated front that never reaches the record's Z is infinitely far behind it, and one whose run
+        // ended early has no position: both fail the bounds instead of dropping out of the comparison.
+        const double tSim = firstReaching(out.T, out.Z, recordZ[k]), zSim = interpolate(out.T, out.Z, recordT[k]);
+        out.TExp.push_back(recordT[k]), out.ZExp.push_back(recordZ[k]);
+        out.lag.push_back(std::isnan(tSim) ? -std::numeric_limits<double>::infinity() : recordT[k] - tSim);
+        sum2 += (zSim - recordZ[k]) * (zSim - recordZ[k]);
+    }
+    if (out.lag.empty()) throw std::runtime_error("no point of the record to compare");
+    out.minLag = *std::min_element(out.lag.begin(), out.lag.end());
+    out.maxLag = *std::max_element(out.lag.begin(), out.lag.end());
+    out.rms = std::sqrt(sum2 / static_cast<double>(out.lag.size()));
+    out.Z1 = interpolate(recordT, recordZ, gateClearance());
+    out.speedExp = (lastZ - out.Z1) / (firstReaching(recordT, recordZ, lastZ) - gateClearance());
+    out.speed = (lastZ - out.Z1) / (firstReaching(out.T, out.Z, lastZ) - firstReaching(out.T, out.Z, out.Z1));
+    return out;
+}
+} // namespace lobovsky
 
 // ---- dam break 2H x H: Zhou (1999) / Buchner (2002), pressure sensor P1 ---------------------------------------
 namespace buchner {

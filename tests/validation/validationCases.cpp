@@ -1,10 +1,13 @@
 // validationCases: Sluice against published experiments and exact solutions (../shared/reference, copied to
 // tests/validation/reference). Each case runs, measures, compares and writes, under OUT/<case>/,
 // the simulated series as CSV (with the reference beside it) and a gnuplot script for its PNG; every metric goes
-// to OUT/validation.md as a table row with its bound. `validationCases` runs the short versions,
-// `validationCases -full` the resolutions and lengths of the report, `-cases a,b` some of them; exits non-zero
-// when a metric is out of its bound.
-//   - dam break, square column (Martin & Moyce 1952, n^2 = 1): surge front Z(T) at three resolutions;
+// to OUT/validation.md as a table row with its bound, or marked report only with the reason it has none.
+// `validationCases` runs the short versions, `validationCases -full` the resolutions and lengths of the report,
+// `-cases a,b` some of them; exits non-zero when a metric is out of its bound.
+//   - dam break, square column of 5.7 cm (Martin & Moyce 1952, n^2 = 1): the column height (bounded) and the
+//     surge front (report only: the small scale's lag, issue 4) at three resolutions;
+//   - dam break, square column of 0.6 m (Lobovsky et al. 2014): the surge front's lag behind the simulation at
+//     the record's tip positions, and its mean speed, at three resolutions;
 //   - dam break 2H x H (Zhou 1999 / Buchner 2002): P1 first-impact time, first peak, quasi-static level, second peak;
 //   - hydrostatic tank: pressure profile against rho g (H - y), residual velocity after settling;
 //   - start-up Poiseuille flow (Morris 1997): velocity profiles against the series solution;
@@ -28,23 +31,46 @@ namespace {
 using reference::interpolate;
 using reference::readCsv;
 
+// A row of the report. A bounded row passes when |value - reference| <= bound, or, for an interval row, when
+// lo <= value <= hi; a report-only row has no bound and must say why, so that no row is unbounded without a
+// reason in the printed report.
 struct Metric {
     std::string validation, name;
-    double value, reference, bound;   // passes when |value - reference| <= bound; a NaN bound: reported only
+    double value, reference, bound;
     std::string note;
-    bool bounded() const { return !std::isnan(bound); }
-    bool pass() const { return !bounded() || std::abs(value - reference) <= bound; }
-    std::string result() const { return bounded() ? (pass() ? "pass" : "FAIL") : "reported"; }
+    std::string reportOnly = {};   // non-empty: the row has no bound, for this reason
+    bool interval = false;         // bounded by [lo, hi] instead of reference ± bound
+    double lo = 0, hi = 0;
+    bool bounded() const { return reportOnly.empty(); }
+    bool pass() const {
+        if (!bounded()) return true;
+        return interval ? lo <= value && value <= hi : std::abs(value - reference) <= bound;
+    }
+    std::string result() const { return bounded() ? (pass() ? "pass" : "FAIL") : "report only"; }
+    std::string boundText() const {
+        if (!bounded()) return "none";
+        return interval ? fmt::format("[{:.3g}, {:.3g}]", lo, hi) : fmt::format("± {:.3g}", bound);
+    }
 };
-const double reportedOnly = std::nan("");
+
+// A row with no bound, and why it has none.
+Metric reported(std::string validation, std::string name, double value, double reference, std::string why, std::string note = "") {
+    return {std::move(validation), std::move(name), value, reference, std::nan(""), std::move(note), std::move(why)};
+}
+
+// A row bounded by an interval: lo <= value <= hi.
+Metric within(std::string validation, std::string name, double value, double reference, double lo, double hi, std::string note = "") {
+    return {std::move(validation), std::move(name), value, reference, 0, std::move(note), "", true, lo, hi};
+}
 
 class Report {
 public:
     explicit Report(fs::path out) : out_(std::move(out)) { fs::create_directories(out_); }
     void add(const Metric& m) {
+        if (m.bounded() && !(m.interval ? m.lo <= m.hi : m.bound >= 0)) throw std::logic_error("the row '" + m.name + "' has neither a bound nor a reason");
         metrics_.push_back(m);
-        fmt::print("{:<34} {:<48} {:>10.4g} {:>10.4g} {:>9.3g}  {}\n", m.validation, m.name, m.value, m.reference, m.bound,
-                   m.result());
+        fmt::print("{:<40} {:<56} {:>10.4g} {:>10.4g} {:>14}  {}{}\n", m.validation, m.name, m.value, m.reference, m.boundText(),
+                   m.result(), m.bounded() ? "" : " (" + m.reportOnly + ")");
         std::fflush(stdout);
     }
     fs::path dir(const std::string& validation) const {
@@ -61,9 +87,9 @@ public:
         fmt::print(md, "| validation | metric | Sluice | reference | bound | result | note |\n|---|---|---|---|---|---|---|\n");
         bool all = true;
         for (const auto& m : metrics_) {
+            const std::string note = m.bounded() ? m.note : m.reportOnly + (m.note.empty() ? "" : "; " + m.note);
             fmt::print(md, "| {} | {} | {:.4g} | {:.4g} | {} | {} | {} |\n", m.validation, cell(m.name), m.value,
-                       m.reference, m.bounded() ? fmt::format("± {:.3g}", m.bound) : "", m.pass() ? m.result() : "**FAIL**",
-                       cell(m.note));
+                       m.reference, m.boundText(), m.pass() ? m.result() : "**FAIL**", cell(note));
             all = all && m.pass();
         }
         fmt::print(md, "\n({} run)\n", full ? "full" : "short");
@@ -77,10 +103,11 @@ private:
 
 // Runs a case; a run that stops early (a stability monitor, a case error) is a metric of its own, with the
 // solver's reason, and the validation goes on with the next run. The stop fails the validation when the run has
-// bounds; a run that is only reported (a scheme compared with the case's own) reports it.
-bool ran(Report& report, cases::TestCase& c, const std::string& validation, const std::string& run, bool bounded = true) {
+// bounds; a run whose rows are report only (`reportOnly`: why) reports it.
+bool ran(Report& report, cases::TestCase& c, const std::string& validation, const std::string& run, const std::string& reportOnly = "") {
     if (c.run() == 0) return true;
-    report.add({validation, run + ": the run stopped", 1, 0, bounded ? 0 : reportedOnly, c.stopReason()});
+    if (reportOnly.empty()) report.add({validation, run + ": the run stopped", 1, 0, 0, c.stopReason()});
+    else report.add(reported(validation, run + ": the run stopped", 1, 0, reportOnly, c.stopReason()));
     return false;
 }
 
@@ -110,23 +137,27 @@ void martinMoyce(Report& report, bool full) {
         for (std::size_t k = 0; k < series.T.size(); ++k) fmt::print(csv, "{:.6g},{:.6g}\n", series.T[k], series.Z[k]);
         return (dir / file).string();
     };
-    auto runColumn = [&](cases::TestCase& c, int n, sc::Walls walls, const std::string& run, bool bounded) {
+    auto runColumn = [&](cases::TestCase& c, int n, sc::Walls walls, const std::string& run, const std::string& reportOnly) {
         sc::setUp(c, n, Tend, walls);
         c.generate<2>();
-        return ran(report, c, name, run, bounded);
+        return ran(report, c, name, run, reportOnly);
     };
+    // The team's decision on issue 4: the 5.7 cm column's front lags any inviscid model at that scale (from T = 2
+    // on it slows to 1.4 sqrt(g a) where the frictionless front keeps 2 sqrt(g a)), so its rows are report only;
+    // the bounded front is the 0.6 m column of Lobovsky et al. (2014), below. The column height stays bounded.
+    const std::string smallScale = "the 5.7 cm column lags any inviscid model (issue 4); the bounded front is Lobovsky's";
     for (const int n : resolutions) {
         cases::TestCase c("damBreak2D", fmt::format("mm{}", n));
-        if (!runColumn(c, n, sc::Walls::slip, fmt::format("a/dx = {}", n), true)) continue;
+        if (!runColumn(c, n, sc::Walls::slip, fmt::format("a/dx = {}", n), "")) continue;
         const sc::Front front = sc::front(c);
         const std::string frontCsv = writeSeries(
             fmt::format("front_n{}.csv", n),
             fmt::format("# surge front Z = x/a against T = t sqrt(g/a), a = {} m, a/dx = {}, frictionless walls\nT,Z", sc::a, n), front);
-        // Bounds of 0.4 a (max) and 0.25 a (RMS), about two and one of the record's steps of 0.22 a. The
-        // experiment's release lags an instantaneous one by about 0.15 T, which alone puts the frictionless front
-        // 0.13-0.34 a ahead of the record up to T = 1.6.
-        report.add({name, fmt::format("front max |Z - Z_exp|, a/dx = {}", n), front.maxDeviation, 0, 0.4, "over the record, T <= 3.32"});
-        report.add({name, fmt::format("front RMS (Z - Z_exp), a/dx = {}", n), front.rms, 0, 0.25, ""});
+        // Reported against the old bounds of 0.4 a (max) and 0.25 a (RMS), two and one of the record's steps, so
+        // that the gap stays in sight.
+        report.add(reported(name, fmt::format("front max |Z - Z_exp|, a/dx = {}", n), front.maxDeviation, 0, smallScale,
+                            "over the record, T <= 3.32; was bounded by 0.4"));
+        report.add(reported(name, fmt::format("front RMS (Z - Z_exp), a/dx = {}", n), front.rms, 0, smallScale, "was bounded by 0.25"));
         plots.push_back(fmt::format("'{}' using 1:2 with lines lw 2 title 'Sluice a/dx = {}'", frontCsv, n));
 
         const sc::Front height = sc::height(c);
@@ -142,22 +173,76 @@ void martinMoyce(Report& report, bool full) {
         if (!full) continue;
         // What wall friction would take off the front: water on smooth walls, by the law of the wall.
         cases::TestCase f("damBreak2D", fmt::format("mmFriction{}", n));
-        if (!runColumn(f, n, sc::Walls::logLawFriction, fmt::format("a/dx = {}, law-of-the-wall friction", n), false))
+        const std::string frictionRun = "what wall friction takes off the front, which is report only";
+        if (!runColumn(f, n, sc::Walls::logLawFriction, fmt::format("a/dx = {}, law-of-the-wall friction", n), frictionRun))
             continue;
         const sc::Front withFriction = sc::front(f);
         const std::string frictionCsv = writeSeries(
             fmt::format("front_friction_n{}.csv", n),
             fmt::format("# surge front Z = x/a against T, a = {} m, a/dx = {}, water (nu = 1e-6) on smooth walls with "
                         "the law of the wall's shear stress\nT,Z", sc::a, n), withFriction);
-        report.add({name, fmt::format("front max |Z - Z_exp|, a/dx = {}, law-of-the-wall friction", n), withFriction.maxDeviation,
-                    0, reportedOnly, fmt::format("frictionless: {:.2f}", front.maxDeviation)});
-        report.add({name, fmt::format("front RMS (Z - Z_exp), a/dx = {}, law-of-the-wall friction", n), withFriction.rms, 0,
-                    reportedOnly, fmt::format("frictionless: {:.2f}", front.rms)});
+        report.add(reported(name, fmt::format("front max |Z - Z_exp|, a/dx = {}, law-of-the-wall friction", n),
+                            withFriction.maxDeviation, 0, frictionRun, fmt::format("frictionless: {:.2f}", front.maxDeviation)));
+        report.add(reported(name, fmt::format("front RMS (Z - Z_exp), a/dx = {}, law-of-the-wall friction", n), withFriction.rms,
+                            0, frictionRun, fmt::format("frictionless: {:.2f}", front.rms)));
         plots.push_back(fmt::format("'{}' using 1:2 with lines dt 2 lw 2 title 'Sluice a/dx = {}, wall friction'", frictionCsv, n));
     }
     plotScript(dir, "front", "Dam break, square column: surge front", "T = t sqrt(g/a)", "Z = x_front / a", plots);
     plotScript(dir, "height", "Dam break, square column: column height at the back wall", "T = t sqrt(g/a)", "H = eta / a",
                heightPlots);
+}
+
+// ---- dam break, square column at a large scale: Lobovsky et al. (2014), H = 600 mm ---------------------------
+// The bounded surge front. The record's times run from the gate's first motion, and the gate, lifted at 4.5 m/s,
+// takes t*_g = 0.6 m / 4.5 m/s = 0.54 t* to clear the column's height, while the simulation releases the whole
+// column at t = 0. Over that opening the two releases differ both ways: the water still held above the gate's
+// edge starts late, and the water under it leaves as a jet driven by the full head of the held column, which can
+// outrun the foot of a free collapse. So the comparison is in time, at the record's tip positions, and
+//   - the lag t*_exp - t*_sim at every compared point lies within [-t*_g, t*_g]: a release spread over t*_g
+//     moves the front by at most that time either way;
+//   - the mean front speed from the tip's position at t*_g to Z = 2.65, which a time offset does not change,
+//     lies between the record's (a frictionless front cannot be slower than the real one, which friction,
+//     side walls and the contact line only slow) and Ritter's 2 sqrt(g H), the inviscid front's limit.
+void lobovsky(Report& report, bool full) {
+    namespace lo = reference::lobovsky;
+    const std::string name = "damBreak square column (Lobovsky)";
+    const fs::path dir = report.dir("lobovsky");
+    std::vector<std::string> plots = {
+        fmt::format("'{}' using 1:2 with points pt 7 title 'Lobovsky et al. 2014, H = 600 mm (t* from the gate's first motion)'",
+                    lo::frontFile.string())};
+    std::vector<std::string> lagPlots;
+    const std::vector<int> resolutions = full ? std::vector<int>{40, 80, 160} : std::vector<int>{40};
+    const double gate = lo::gateClearance();
+    for (const int n : resolutions) {
+        cases::TestCase c("damBreak2D", fmt::format("lobovsky{}", n));
+        lo::setUp(c, n, 1.8);   // past the record's arrival at the downstream wall, t* = 1.59
+        c.generate<2>();
+        if (!ran(report, c, name, fmt::format("H/dx = {}", n))) continue;
+        const lo::Comparison cmp = lo::compare(c);
+        const std::string frontCsv = (dir / fmt::format("front_n{}.csv", n)).string(), lagCsv = (dir / fmt::format("lag_n{}.csv", n)).string();
+        std::ofstream front(frontCsv);
+        fmt::print(front, "# surge front Z = x/H against t* = t sqrt(g/H), H = {} m, H/dx = {}, the column released at t* = 0, "
+                          "frictionless walls\nT,Z\n", lo::H, n);
+        for (std::size_t k = 0; k < cmp.T.size(); ++k) fmt::print(front, "{:.6g},{:.6g}\n", cmp.T[k], cmp.Z[k]);
+        std::ofstream lag(lagCsv);
+        fmt::print(lag, "# lag of the record behind Sluice, t*_exp - t*_sim at the record's Z, H/dx = {}\nT_exp,Z_exp,lag\n", n);
+        for (std::size_t k = 0; k < cmp.TExp.size(); ++k) fmt::print(lag, "{:.6g},{:.6g},{:.6g}\n", cmp.TExp[k], cmp.ZExp[k], cmp.lag[k]);
+        const std::string points = fmt::format("the record's {} points at Z {}-{}", cmp.lag.size(), lo::firstZ, lo::lastZ);
+        report.add(within(name, fmt::format("lag t*_exp - t*_sim, least, H/dx = {}", n), cmp.minLag, 0, -gate, gate,
+                          "negative: the record ahead; " + points));
+        report.add(within(name, fmt::format("lag t*_exp - t*_sim, greatest, H/dx = {}", n), cmp.maxLag, 0, -gate, gate, points));
+        report.add(within(name, fmt::format("mean front speed dZ/dt*, Z {:.2f}-{}, H/dx = {}", cmp.Z1, lo::lastZ, n), cmp.speed,
+                          cmp.speedExp, cmp.speedExp, 2, "at least the record's, at most Ritter's 2"));
+        report.add(reported(name, fmt::format("RMS (Z - Z_exp) at the record's times, H/dx = {}", n), cmp.rms, 0,
+                            "the accuracy-cost study's error; it holds the release's offset, which the lag rows bound"));
+        plots.push_back(fmt::format("'{}' using 1:2 with lines lw 2 title 'Sluice H/dx = {}'", frontCsv, n));
+        lagPlots.push_back(fmt::format("'{}' using 1:3 with linespoints title 'H/dx = {}'", lagCsv, n));
+    }
+    plotScript(dir, "front", "Dam break, 600 mm square column: surge front", "t* = t sqrt(g/H)", "Z = x_front / H", plots);
+    lagPlots.push_back(fmt::format("{} with lines dt 2 lc rgb 'grey' title 'bounds: the gate opening, t* = {:.2f}', -{} with lines "
+                                   "dt 2 lc rgb 'grey' notitle", gate, gate, gate));
+    plotScript(dir, "lag", "Dam break, 600 mm square column: lag of the record behind Sluice", "t*_exp", "t*_exp - t*_sim(Z_exp)",
+               lagPlots);
 }
 
 // ---- dam break 2H x H: Zhou (1999) / Buchner (2002), sensor P1 -------------------------------------------
@@ -191,8 +276,9 @@ void buchner(Report& report, bool full) {
         std::size_t top = 0;
         for (std::size_t k = 0; k < series.T.size(); ++k)
             if (series.T[k] >= 5.5 && series.T[k] <= 7.0 && (top == 0 || series.p[k] > series.p[top])) top = k;
-        report.add({name, "highest pressure over T 5.5-7: its T", series.T[top], 5.83, reportedOnly,
-                    fmt::format("p = {:.2f} rho g H there", series.p[top])});
+        report.add(reported(name, "highest pressure over T 5.5-7: its T", series.T[top], 5.83,
+                            "shows the jet's timing, which the bounded second-peak window hides; no source gives it a tolerance",
+                            fmt::format("p = {:.2f} rho g H there", series.p[top])));
     }
     const std::string refFile = bu::file.string();
     plotScript(dir, "P1", fmt::format("Dam break 2H x H: pressure at P1, H/dx = {}", n), "T = t sqrt(g/H)",
@@ -254,21 +340,27 @@ void taylorGreen(Report& report, bool full) {
             c.set("system/sphSchemes", "interaction", interaction);
             c.set("system/controlDict", "endTime", "2");
             c.generate<2>();
-            // The bound (5 %) is the physics test's, for the tutorial's scheme at 50 across.
-            const bool bounded = label == "riemann, limiter" && n >= 50;
-            if (!ran(report, c, name, fmt::format("{}, L/dx = {}", label, n), bounded)) {
+            // The bound (5 %) is the physics test's, for the tutorial's scheme at 50 across; the other schemes are
+            // compared with it, and 25 across is below the resolution the bound is set for.
+            const std::string reportOnly = label != "riemann, limiter" ? "a scheme compared with the case's own, which is the bounded one"
+                                           : n < 50 ? "below L/dx = 50, the resolution of the 5 % bound" : "";
+            if (!ran(report, c, name, fmt::format("{}, L/dx = {}", label, n), reportOnly)) {
                 errors.push_back(std::nan(""));
                 continue;
             }
             const double slope = c.decayRate(0.5).first, error = std::abs(slope / exact - 1);
             errors.push_back(error);
             fmt::print(csv, "{},{},{:.6g},{:.6g}\n", label, n, slope, error);
-            report.add({name, fmt::format("decay-rate error, {}, L/dx = {}", label, n), error, 0,
-                        bounded ? 0.05 : reportedOnly, ""});
+            const std::string metric = fmt::format("decay-rate error, {}, L/dx = {}", label, n);
+            report.add(reportOnly.empty() ? Metric{name, metric, error, 0, 0.05, ""} : reported(name, metric, error, 0, reportOnly));
         }
         const double order = std::log(errors[errors.size() - 2] / errors.back()) / std::log(2.0);
-        report.add({name, fmt::format("convergence order, {}", label), order, 0, reportedOnly,
-                    fmt::format("log2 of the error ratio, L/dx = {} to {}", resolutions[resolutions.size() - 2], resolutions.back())});
+        // The riemann-with-limiter error reaches a floor near L/dx = 50 (7.5, 1.3, 2.7 % at 25, 50, 100), so a
+        // two-point order describes the curve but is no convergence rate that a bound could hold.
+        report.add(reported(name, fmt::format("convergence order, {}", label), order, 0,
+                            label == "riemann, limiter" ? "two points of a curve that reaches a floor near L/dx = 50: no rate to bound"
+                                                        : "a scheme compared with the case's own, which is the bounded one",
+                            fmt::format("log2 of the error ratio, L/dx = {} to {}", resolutions[resolutions.size() - 2], resolutions.back())));
     }
 }
 
@@ -324,7 +416,7 @@ void couette(Report& report, bool full) {
 
 int main(int argc, char** argv) {
     const std::vector<std::pair<std::string, void (*)(Report&, bool)>> validations = {
-        {"martinMoyce", martinMoyce}, {"buchnerP1", buchner},   {"hydrostatic", hydrostatic},
+        {"martinMoyce", martinMoyce}, {"lobovsky", lobovsky}, {"buchnerP1", buchner},   {"hydrostatic", hydrostatic},
         {"poiseuille", poiseuille},   {"couette", couette},     {"taylorGreen", taylorGreen}};
     bool full = false;
     fs::path out = "validation";
@@ -334,14 +426,14 @@ int main(int argc, char** argv) {
         else if (std::strcmp(argv[k], "-out") == 0 && k + 1 < argc) out = argv[++k];
         else if (std::strcmp(argv[k], "-cases") == 0 && k + 1 < argc) only = std::string(",") + argv[++k] + ",";
         else {
-            fmt::print(stderr, "usage: validationCases [-full] [-out DIR] [-cases martinMoyce,buchnerP1,hydrostatic,"
+            fmt::print(stderr, "usage: validationCases [-full] [-out DIR] [-cases martinMoyce,lobovsky,buchnerP1,hydrostatic,"
                                "poiseuille,couette,taylorGreen]\n");
             return 2;
         }
     }
     try {
         Report report(out);
-        fmt::print("{:<34} {:<48} {:>10} {:>10} {:>9}  {}\n", "validation", "metric", "Sluice", "reference", "bound", "result");
+        fmt::print("{:<40} {:<56} {:>10} {:>10} {:>14}  {}\n", "validation", "metric", "Sluice", "reference", "bound", "result");
         for (const auto& [name, validate] : validations)
             if (only.empty() || only.find("," + name + ",") != std::string::npos) validate(report, full);
         return report.write(full) ? 0 : 1;
