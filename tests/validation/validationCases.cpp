@@ -196,8 +196,9 @@ void martinMoyce(Report& report, bool full) {
 // The bounded surge front. The record's times run from the gate's first motion, and the gate, lifted at 4.5 m/s,
 // takes t*_g = 0.6 m / 4.5 m/s = 0.54 t* to clear the column's height, while the simulation releases the whole
 // column at t = 0. Over that opening the two releases differ both ways: the water still held above the gate's
-// edge starts late, and the water under it leaves as a jet driven by the full head of the held column, which can
-// outrun the foot of a free collapse. So the comparison is in time, at the record's tip positions, and
+// edge starts late, and (plausibly: the record's tip leads Sluice's by up to 0.16 t* before t* = 0.9) the water
+// under it leaves as a jet driven by the full head of the held column, which can outrun the foot of a free
+// collapse. So the comparison is in time, at the record's tip positions, and
 //   - the lag t*_exp - t*_sim at every compared point lies within [-t*_g, t*_g]: a release spread over t*_g
 //     moves the front by at most that time either way;
 //   - the mean front speed from the tip's position at t*_g to Z = 2.65, which a time offset does not change,
