@@ -137,10 +137,9 @@ namespace lobovsky {
 constexpr double H = 0.6, g = 9.81, tankLength = 1.61;
 inline double timeScale() { return std::sqrt(H / g); }
 inline const std::filesystem::path frontFile = dataDir / "lobovsky2014_H600_front_secondary.csv";
-constexpr double wallZ = tankLength / H;   // 2.683
-// The gate's lower edge, lifted at about 4.5 m/s, clears the column's height 0.6 m after 0.133 s, t* = 0.54.
-// Until it has, the water above its edge is held; after, what differs from an instantaneous release is at most a
-// start later by that time: the record's front may lag the simulated one by 0 to 0.54 in t*, no more.
+// The gate's lower edge, lifted at about 4.5 m/s, clears the column's height 0.6 m after 0.133 s, t* = 0.54:
+// the time over which the experiment's release differs from the simulation's instantaneous one, and so the
+// most, either way, by which it can shift the front in time (validationCases says why either way).
 constexpr double gateSpeed = 4.5;
 inline double gateClearance() { return H / gateSpeed / timeScale(); }
 
@@ -168,8 +167,8 @@ inline double firstReaching(const std::vector<double>& T, const std::vector<doub
 
 // The record's points are compared from Z = 1.1 (0.1 H out: past the tip's first few particle spacings, where
 // the simulated front's definition jumps by dx/2 and the lag is a small distance over a slow start) until the
-// tip nears the downstream wall (Z < lastZ: the record's last points sit on the wall, where the simulated front
-// stops too).
+// tip nears the downstream wall at Z = 1.61 / 0.6 = 2.683 (Z < lastZ: the record's last points sit on the wall,
+// where the simulated front stops too).
 constexpr double firstZ = 1.1, lastZ = 2.65;
 
 inline Comparison compare(const cases::TestCase& c) {

@@ -67,7 +67,8 @@ class Report {
 public:
     explicit Report(fs::path out) : out_(std::move(out)) { fs::create_directories(out_); }
     void add(const Metric& m) {
-        if (m.bounded() && !(m.interval ? m.lo <= m.hi : m.bound >= 0)) throw std::logic_error("the row '" + m.name + "' has neither a bound nor a reason");
+        if (m.bounded() && !(m.interval ? m.lo <= m.hi : m.bound >= 0))
+            throw std::logic_error("the row '" + m.name + "' has neither a bound nor a reason");
         metrics_.push_back(m);
         fmt::print("{:<40} {:<56} {:>10.4g} {:>10.4g} {:>14}  {}{}\n", m.validation, m.name, m.value, m.reference, m.boundText(),
                    m.result(), m.bounded() ? "" : " (" + m.reportOnly + ")");
@@ -209,7 +210,7 @@ void lobovsky(Report& report, bool full) {
     const std::string name = "damBreak square column (Lobovsky)";
     const fs::path dir = report.dir("lobovsky");
     std::vector<std::string> plots = {
-        fmt::format("'{}' using 1:2 with points pt 7 title 'Lobovsky et al. 2014, H = 600 mm (t* from the gate's first motion)'",
+        fmt::format("'{}' using 1:2 with points pt 7 title 'Lobovsky et al. 2014, H = 600 mm (t* from the gate opening)'",
                     lo::frontFile.string())};
     std::vector<std::string> lagPlots;
     const std::vector<int> resolutions = full ? std::vector<int>{40, 80, 160} : std::vector<int>{40};
@@ -239,10 +240,10 @@ void lobovsky(Report& report, bool full) {
         plots.push_back(fmt::format("'{}' using 1:2 with lines lw 2 title 'Sluice H/dx = {}'", frontCsv, n));
         lagPlots.push_back(fmt::format("'{}' using 1:3 with linespoints title 'H/dx = {}'", lagCsv, n));
     }
-    plotScript(dir, "front", "Dam break, 600 mm square column: surge front", "t* = t sqrt(g/H)", "Z = x_front / H", plots);
+    plotScript(dir, "front", "Dam break, 600 mm square column: surge front", "t* = t sqrt(g/H)", "Z = x / H of the front", plots);
     lagPlots.push_back(fmt::format("{} with lines dt 2 lc rgb 'grey' title 'bounds: the gate opening, t* = {:.2f}', -{} with lines "
                                    "dt 2 lc rgb 'grey' notitle", gate, gate, gate));
-    plotScript(dir, "lag", "Dam break, 600 mm square column: lag of the record behind Sluice", "t*_exp", "t*_exp - t*_sim(Z_exp)",
+    plotScript(dir, "lag", "Dam break, 600 mm square column: lag of the record behind Sluice", "t* of the record", "lag: t* of the record - t* of Sluice, at the same Z",
                lagPlots);
 }
 
