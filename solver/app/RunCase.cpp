@@ -173,7 +173,7 @@ template <int D> int run(const fs::path& caseDir, const ControlDict& control, co
     // Every function samples one snapshot of the solver's own state: the searches it needs are built once.
     auto executeFunctions = [&] {
         if (functions.empty()) return;
-        const Snapshot<D> snapshot(sim.time(), sim.particles(), sim.kernel(), sim.grid(), sim.setup(), sim.wallModel());
+        const Snapshot<D> snapshot(sim.time(), sim.particles(), sim.kernel(), sim.grid(), sim.setup());
         for (auto& f : functions) f->execute(snapshot);
     };
 

@@ -106,11 +106,7 @@ Simulation<D>::Simulation(const CaseSetup& setup, Particles<D> particles, const 
     skin_ = neighbours_.cutoff() - kernel_.support();
     accPrior_.assign(particles_.nFluid, Vec<D>::Zero());
     for (int k = 0; k < D; ++k) gravity_[k] = setup.physics.gravity[k];
-    // The walls' velocities are the case's (constant/physicalProperties), not the written times'.
-    for (std::size_t w = particles_.nFluid; w < particles_.size(); ++w) {
-        const auto& wall = setup.physics.walls.at(static_cast<std::size_t>(particles_.material[w]));
-        for (int k = 0; k < D; ++k) particles_.vel[w][k] = wall.velocity[k];
-    }
+    for (auto& e : effects_) e->initialise(*this);
     updateFromDensity();
     watch([](std::size_t) {});
 }

@@ -49,6 +49,8 @@ public:
     // False when its dictionary, once read, turns it off (a density filter of type none): it is then not built.
     virtual bool active() const { return true; }
 
+    // 0. Once, when the simulation is built from its start time: state the effect owns (the walls' kinematics).
+    virtual void initialise(Simulation<D>&) {}
     // The stages of an advection step, in the order the solver runs them (DESIGN.md section 4). Within a stage
     // the effects commute, so their order there (by name) changes round-off only.
     // 1. After the neighbour lists are refreshed: density filters and reinitialisation.
@@ -63,7 +65,8 @@ public:
     virtual void addBodyForce(Simulation<D>&, const StepContext&) {}
     // 6. Viscous forces into the prior acceleration, from the velocities after every impulse.
     virtual void addViscousForce(Simulation<D>&, const StepContext&) {}
-    // 7. Every acoustic sub-step, at its start t, before the pair passes: the walls' kinematics.
+    // 7. Every acoustic sub-step, at its start t, before the pair passes: the bodies' kinematics (the velocity and
+    //    acceleration of their wall particles, which the wall model reads).
     virtual void subStep(Simulation<D>&, double /*t*/, double /*dt*/) {}
 };
 

@@ -1,7 +1,7 @@
-// Fixed walls, at rest or sliding along their own surface: wall particles answer each fluid particle with the mirrored state of a one-sided Riemann problem
-// (velocity mirrored, pressure extrapolated hydrostatically). That state is built inside the core pair loops,
-// over the wall part of each neighbour row, which is empty when a case has no walls; this effect records the
-// walls and their no-slip setting for the log and the viscous term.
+// Fixed wall bodies, at rest or sliding along their own surface (a plate along itself, a cylinder about its axis),
+// which leaves their shape in place. A body owns its particles' velocity and acceleration, the state the wall
+// model (interaction/WallModel.hpp) reads in the pair loops: these bodies set it once, from the case (not from
+// the written time), and it stays; a moving body sets it in the sub-step stage.
 #include "core/Simulation.hpp"
 
 #include <fmt/format.h>
@@ -20,6 +20,15 @@ public:
                                         sliding ? fmt::format(", sliding at ({}) m/s", fmt::join(w.velocity.begin(), w.velocity.begin() + D, ", ")) : ""));
         }
         return fmt::format("one-sided Riemann problem, hydrostatic pressure extrapolation; {}", fmt::join(items, ", "));
+    }
+
+    void initialise(Simulation<D>& sim) override {
+        auto& P = sim.mutableParticles();
+        for (std::size_t w = P.nFluid; w < P.size(); ++w) {
+            const auto& wall = walls_.at(static_cast<std::size_t>(P.material[w]));
+            for (int k = 0; k < D; ++k) P.vel[w][k] = wall.velocity[k];
+            P.acc[w].setZero();
+        }
     }
 
 private:

@@ -6,9 +6,9 @@
 // and artificial viscosity) from the solver's own wall model (interaction/WallModel.hpp, Snapshot::walls), e_iw
 // from i to w and W' < 0, so that a positive pressure pushes the body away from the fluid. Fluid-fluid pairs
 // cancel in pairs, so the sum over all bodies balances the fluid's weight and inertia: for water at rest, sum
-// over bodies of F = -M g. During the run this is the force the solver applies; from a written time the
-// extrapolation takes gravity as the acceleration without pressure (the viscous part, zero at rest, is not
-// written). Viscous wall shear is not included.
+// over bodies of F = -M g. The wall state's extrapolation takes gravity as the acceleration without pressure
+// (the solver adds the viscous part, zero at rest), the same during the run and from the written times.
+// Viscous wall shear is not included.
 //   tank: { type: forces, body: tank, CofR: [0, 0], interval: 0.01 }
 #include "functions/FunctionObject.hpp"
 #include "interaction/PairPasses.hpp"

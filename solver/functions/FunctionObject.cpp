@@ -11,9 +11,9 @@ namespace sluice {
 
 template <int D>
 Snapshot<D>::Snapshot(double time, const Particles<D>& particles, const Kernel& kernel, const Box<D>& grid,
-                      const CaseSetup& setup, std::optional<WallModel<D>> solverWalls) :
+                      const CaseSetup& setup) :
     time_(time), particles_(particles), kernel_(kernel), grid_(grid), setup_(setup),
-    eos_(setup.physics.equationsOfState()), walls_(solverWalls) {
+    eos_(setup.physics.equationsOfState()) {
     for (int k = 0; k < D; ++k) gravity_[k] = setup.physics.gravity[k];
 }
 
@@ -27,12 +27,11 @@ template <int D> const NeighbourSearch<D>& Snapshot<D>::neighbours() const {
 
 template <int D> const WallModel<D>& Snapshot<D>::walls() const {
     std::call_once(wallsBuilt_, [&] {
-        if (walls_) return;
         wallNormals(particles_, neighbours(), kernel_, wallNormal_);
         accPrior_.assign(particles_.nFluid, gravity_);
         walls_ = WallModel<D>{&particles_, fluidStates(), accPrior_.data(), wallNormal_.data()};
     });
-    return *walls_;
+    return walls_;
 }
 
 template <int D> const PointSearch<D>& Snapshot<D>::fluid() const {

@@ -17,7 +17,6 @@
 #include <functional>
 #include <memory>
 #include <mutex>
-#include <optional>
 #include <string>
 #include <vector>
 
@@ -27,9 +26,8 @@ namespace sluice {
 // The searches are built on first use and shared by every function sampling this snapshot.
 template <int D> class Snapshot {
 public:
-    // `solverWalls`: the wall model the solver applies in this advection step, during the run.
     Snapshot(double time, const Particles<D>& particles, const Kernel& kernel, const Box<D>& grid,
-             const CaseSetup& setup, std::optional<WallModel<D>> solverWalls = std::nullopt);
+             const CaseSetup& setup);
 
     double time() const { return time_; }
     const Particles<D>& particles() const { return particles_; }
@@ -44,9 +42,9 @@ public:
     const NeighbourSearch<D>& neighbours() const;
     // The fluid particles, for sums at arbitrary points within the kernel support.
     const PointSearch<D>& fluid() const;
-    // The walls as the solver sees them: its own model during the run; from a written time, the same model with
-    // the normals from the wall particles in each support and gravity as the acceleration without pressure (the
-    // viscous part, zero at rest, is not written).
+    // The solver's wall model at this state: the normals from the wall particles in each support, as the solver
+    // takes them, and gravity as the acceleration without pressure (the viscous part, zero at rest, and a body
+    // force table are left out: a written time does not hold them, and the run samples what post-processing does).
     const WallModel<D>& walls() const;
 
 private:
@@ -61,8 +59,8 @@ private:
     mutable std::once_flag neighboursBuilt_, fluidBuilt_, wallsBuilt_;
     mutable std::unique_ptr<NeighbourSearch<D>> neighbours_;
     mutable std::unique_ptr<PointSearch<D>> fluid_;
-    mutable std::optional<WallModel<D>> walls_;
-    mutable std::vector<Vec<D>> wallNormal_, accPrior_;   // of a wall model rebuilt from a written time
+    mutable WallModel<D> walls_;
+    mutable std::vector<Vec<D>> wallNormal_, accPrior_;
 };
 
 // What a function knows besides its entry.
