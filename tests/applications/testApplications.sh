@@ -20,7 +20,7 @@ documentsOptions() { grep -q -- "-case DIR" "$work/help" && grep -q -- "-threads
 check "sluice -help documents -case, -threads, -listEffects" documentsOptions
 "$bin/sluice" -listEffects >"$work/effects"
 for e in gravity laminarViscosity fixedWalls periodic densityFilter freeSurfaceReinitialisation; do
-    check "-listEffects lists $e" grep -q "^$e " "$work/effects"
+    check "-listEffects lists $e" grep -q "^$e$" "$work/effects"
 done
 "$bin/sluice" -bogus >/dev/null 2>"$work/err"; rc=$?
 check "an unknown option exits non-zero with one line" test $rc -ne 0 -a "$(wc -l <"$work/err")" -eq 1
@@ -175,7 +175,7 @@ check "sluiceListTimes -rmAfter 0 leaves 0 only" test "$("$bin/sluiceListTimes" 
 sed -i 's/Umax: 0.9486833, eos: { type: linear }/eos: { type: linear, c0: 5 }/' "$work/sem/constant/physicalProperties"
 "$bin/sluice" -case "$work/sem" >"$work/out" 2>&1
 check "a small c0 is warned about with the numbers" grep -q \
-    "warning: constant/physicalProperties: c0 = 5 m/s is less than 10 times the speed the flow can reach, 1.319 m/s (Mach 0.26 > 0.1: density errors above 1 %)" "$work/out"
+    "warning: constant/physicalProperties: fluid 'water': c0 = 5 m/s is less than 10 times the speed the flow can reach, 1.319 m/s (Mach 0.26 > 0.1: density errors above 1 %)" "$work/out"
 "$bin/sluiceListTimes" -case "$work/sem" -rmAfter 0
 echo "domain: { min: [0, 0], max: [1, 1] }" >>"$work/sem/constant/physicalProperties"
 "$bin/sluice" -case "$work/sem" >/dev/null 2>"$work/err"; rc=$?

@@ -225,6 +225,35 @@ TEST_F(CaseDirectory, SeveralFluidsEachWithItsProperties) {
     EXPECT_EQ(p.maxViscosity(), 1e-4);
 }
 
+// The body-force table reads its own dictionary and its CSV file, before any work; every error names the line.
+TEST_F(CaseDirectory, BodyForceTableErrors) {
+    write("system/sphSchemes", "interaction: { scheme: riemann }\n");
+    const auto tableError = [&](const std::string& effects, const std::string& table) {
+        write("constant/physicalProperties", "dimension: 2\n" + water + effects);
+        write("constant/acceleration.csv", table);
+        return errorOf([&] { CaseSetup::read(dir_); });
+    };
+    const std::string entry = "effects:\n  bodyForceTable: { file: constant/acceleration.csv }\n";
+    EXPECT_EQ(tableError(entry, "t, ax, ay\n0, 0, 0\n1, 0.5, 0\n"), "no error");
+    EXPECT_EQ(tableError(entry, "t, ax, ay\n0, 0, 0\n1, 0.5\n"),
+              "constant/acceleration.csv:3: expected 3 numbers (t, ax, ay), got 2");
+    EXPECT_EQ(tableError(entry, "t, ax, ay\n0, 0, 0\n0, 0.5, 0\n"),
+              "constant/acceleration.csv:3: the times must increase: t = 0 after t = 0");
+    EXPECT_EQ(tableError(entry, "0, 0, 0\n1, fast, 0\n"),
+              "constant/acceleration.csv:2: expected 3 numbers (t, ax, ay), got '1, fast, 0'");
+    EXPECT_EQ(tableError(entry, "# no rows\n"), "constant/acceleration.csv: the table has no rows (t, ax, ay)");
+    EXPECT_EQ(tableError("effects:\n  bodyForceTable: { file: constant/missing.csv }\n", ""),
+              "constant/physicalProperties:7: key 'effects.bodyForceTable.file': cannot read the table "
+              "'constant/missing.csv'");
+    EXPECT_EQ(tableError("effects:\n  bodyForceTable: {}\n", ""),
+              "constant/physicalProperties:7: missing key 'file' in 'effects.bodyForceTable'");
+    EXPECT_EQ(tableError("effects:\n  bodyForceTable: { file: constant/acceleration.csv, scale: 2 }\n", "0, 0, 0\n"),
+              "constant/physicalProperties:7: key 'effects.bodyForceTable.scale': unknown key; valid keys: file");
+    EXPECT_EQ(tableError("effects:\n  bodyForce: { file: constant/acceleration.csv }\n", ""),
+              "constant/physicalProperties:7: key 'effects.bodyForce': unknown effect 'bodyForce'; effects with a "
+              "dictionary here: bodyForceTable (sluice -listEffects lists every effect)");
+}
+
 TEST_F(CaseDirectory, FrictionWallsSlip) {
     // A wall with the law of the wall's friction slips, whether or not the case says so; the others keep no-slip.
     write("constant/physicalProperties", "dimension: 2\nfluids:\n  water: { rho0: 1000, nu: 1e-6, eos: { type: linear, c0: 20 } }\n"
