@@ -13,8 +13,10 @@ add_library(sluice SHARED
   io/TimeSelection.cpp
   neighbours/NeighbourSearch.cpp
   time/RunTime.cpp
+  app/CaseLoader.cpp
   app/PostProcess.cpp
   app/RunCase.cpp
+  app/TimeLoop.cpp
 )
 target_include_directories(sluice PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(sluice PUBLIC Eigen3::Eigen yaml-cpp fmt::fmt TBB::tbb

@@ -1,0 +1,161 @@
+#include "app/TimeLoop.hpp"
+
+#include "app/RunCase.hpp"
+
+#include <fmt/format.h>
+#include <fmt/ostream.h>
+#include <fmt/ranges.h>
+
+#include <atomic>
+#include <cmath>
+#include <ostream>
+
+namespace sluice {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::atomic<int> stopSignal{0};
+
+std::string duration(double seconds) {
+    const long s = std::lround(seconds);
+    if (s >= 3600) return fmt::format("{}h{:02}m", s / 3600, (s / 60) % 60);
+    if (s >= 60) return fmt::format("{}m{:02}s", s / 60, s % 60);
+    return fmt::format("{}s", s);
+}
+
+// The stability checks of the last step: which failed, and at which particles; empty when all pass.
+template <int D> std::string failedCheck(const Simulation<D>& sim, const ControlDict& control) {
+    const StepStatistics& s = sim.statistics();
+    const auto& P = sim.particles();
+    auto at = [&](std::size_t i) { return fmt::format("particle {} at [{:.6g}]", P.id[i], fmt::join(P.pos[i], ", ")); };
+    if (!s.finite)
+        return fmt::format("the solution became non-finite (NaN or Inf): {} has rho = {}, |v| = {}",
+                           at(s.firstNonFinite), P.rho[s.firstNonFinite], P.vel[s.firstNonFinite].norm());
+    if (s.escaped > 0)
+        return fmt::format("{} fluid particle(s) left the domain [{:.6g}] to [{:.6g}], the first {}", s.escaped,
+                           fmt::join(sim.grid().lo, ", "), fmt::join(sim.grid().hi, ", "), at(s.firstEscaped));
+    if (s.densityError > control.maxDensityError)
+        return fmt::format("the density error |rho/rho0 - 1| = {:.3g} at {} exceeds maxDensityError {} of "
+                           "system/controlDict", s.densityError, at(s.densityWorst), control.maxDensityError);
+    return "";
+}
+
+template <int D> TimeInfo info(const Simulation<D>& sim) {
+    return {sim.time(), sim.step(), sim.lastAdvectionStep(), sim.setup().dx};
+}
+
+} // namespace
+
+void requestStop(int signal) { stopSignal.store(signal); }
+
+template <int D>
+TimeLoop<D>::TimeLoop(const fs::path& caseDir, const ControlDict& control, LoadedCase<D>& loaded, std::ostream& log) :
+    caseDir_(caseDir), case_(loaded), sim_(*loaded.simulation), runTime_(caseDir, control, sim_.time(), sim_.step()),
+    log_(log), writtenTime_(sim_.time()), lastGood_{info(sim_), {}, sim_.grid()}, wallStart_(Clock::now()),
+    lastLog_(wallStart_), t0_(sim_.time()), acoustic0_(sim_.statistics().acousticSteps) {}
+
+template <int D> int TimeLoop<D>::run() {
+    sample();
+    fmt::print(log_, "\nStarting time loop\n");
+    log_.flush();
+    wallStart_ = lastLog_ = Clock::now();
+    while (!runTime_.finished(sim_.time())) {
+        if (sim_.step() % lastGoodEvery == 0) lastGood_ = {info(sim_), sim_.particles(), sim_.grid()};
+        sim_.advance(runTime_.nextStop());
+        if (const std::string failure = failedCheck(sim_, runTime_.control()); !failure.empty())
+            return stopOnFailedCheck(failure);
+        sample();
+        const bool stopNow = stopSignal.load() != 0;
+        if (const auto message = runTime_.reread(sim_.time()); !message.empty()) fmt::print(log_, "{}\n", message);
+        const StopAt stopAt = runTime_.control().stopAt;
+        if (runTime_.writeTime(sim_.time(), sim_.step()) || runTime_.finished(sim_.time()) || stopNow ||
+            stopAt == StopAt::writeNow)
+            writeCurrent();
+        logProgress();
+        if (stopNow) {
+            fmt::print(log_, "Stopped by signal {} at time {}\n", stopSignal.load(), sim_.time());
+            return 128 + stopSignal.load();
+        }
+        if (stopAt != StopAt::endTime) {
+            fmt::print(log_, "Stopped: stopAt {} in system/controlDict\n", stopAt == StopAt::writeNow ? "writeNow" : "noWriteNow");
+            break;
+        }
+    }
+    logEnd();
+    return 0;
+}
+
+// Every function samples one snapshot of the solver's own state: the searches it needs are built once.
+template <int D> void TimeLoop<D>::sample() {
+    if (case_.functions.empty()) return;
+    const Snapshot<D> snapshot(sim_.time(), sim_.particles(), sim_.kernel(), sim_.grid(), sim_.setup());
+    for (auto& f : case_.functions) f->execute(snapshot);
+}
+
+template <int D> std::string TimeLoop<D>::write(const TimeState<D>& state) {
+    const double time = state.info.time;
+    // Two times that round to one name would overwrite each other: add digits, as OpenFOAM does.
+    const int asked = runTime_.control().writePrecision;
+    int precision = asked;
+    std::string name = timeName(time, precision);
+    while (precision < 17 && (name == case_.startName || (!written_.empty() && name == written_.back())))
+        name = timeName(time, ++precision);
+    if (precision != asked)
+        fmt::print(log_, "warning: writePrecision {} cannot tell time {} from the previous one; wrote it as {}\n",
+                   asked, time, name);
+    writeTimeDirectory(caseDir_, name, state);
+    written_.push_back(name);
+    writtenTime_ = time;
+    const auto keep = static_cast<std::size_t>(runTime_.control().purgeWrite);
+    std::vector<std::string> purged;
+    while (keep > 0 && written_.size() > keep) {
+        purged.push_back(written_.front());
+        written_.pop_front();
+    }
+    removeTimes(caseDir_, purged);   // rewrites the series, then removes what purgeWrite lets go
+    fmt::print(log_, "Writing time {} (step {})\n", name, state.info.step);
+    return name;
+}
+
+template <int D> void TimeLoop<D>::writeCurrent() { write({info(sim_), sim_.particles(), sim_.grid()}); }
+
+// A failed check ends the run on the last good time: written, unless a later time is on disk already.
+template <int D> int TimeLoop<D>::stopOnFailedCheck(const std::string& failure) {
+    fmt::print(log_, "error: at time {} (step {}) {}\n", sim_.time(), sim_.step(), failure);
+    if (lastGood_.info.time > writtenTime_)
+        fmt::print(log_, "error: wrote the last good time {} (step {}); restart from it with other settings\n",
+                   write(lastGood_), lastGood_.info.step);
+    else
+        fmt::print(log_, "error: the last written time, {:.6g}, is the last good one\n", writtenTime_);
+    return 1;
+}
+
+template <int D> void TimeLoop<D>::logProgress() {
+    const auto now = Clock::now();
+    if (std::chrono::duration<double>(now - lastLog_).count() < runTime_.control().logInterval) return;
+    lastLog_ = now;
+    const double wall = std::chrono::duration<double>(now - wallStart_).count();
+    const double done = (sim_.time() - t0_) / (runTime_.control().endTime - t0_);
+    const double rate = static_cast<double>(sim_.particles().nFluid) *
+                        static_cast<double>(sim_.statistics().acousticSteps - acoustic0_) / wall;
+    fmt::print(log_, "Time = {:.6g}  dt = {:.3g}  {:5.1f}%  {:.3g} particle-steps/s  remaining {}\n", sim_.time(),
+               sim_.lastAdvectionStep(), 100.0 * done, rate, duration(wall * (1.0 - done) / std::max(done, 1e-12)));
+    log_.flush();
+}
+
+template <int D> void TimeLoop<D>::logEnd() const {
+    const double wall = std::chrono::duration<double>(Clock::now() - wallStart_).count();
+    const long steps = sim_.statistics().acousticSteps - acoustic0_;
+    fmt::print(log_, "End: time {}, {} advection steps, {} acoustic steps, {} wall, {:.3g} particle-steps/s\n",
+               sim_.time(), sim_.step(), steps, duration(wall),
+               static_cast<double>(sim_.particles().nFluid) * static_cast<double>(steps) / std::max(wall, 1e-9));
+    fmt::print(log_, "Closest particle pair of the run: {:.3f} dx (at the starts of the advection steps)\n",
+               sim_.statistics().closestPair / sim_.setup().dx);
+}
+
+template class TimeLoop<2>;
+template class TimeLoop<3>;
+
+} // namespace sluice

@@ -1,0 +1,45 @@
+#pragma once
+// The time loop of a run, as OpenFOAM's runTime loop: advance, check, sample, write, stop. It owns what a run
+// writes (the time directories, purgeWrite, the last good state a failed check falls back to), the function
+// objects' sampling, the progress log and the stop on a signal or on controlDict's stopAt.
+#include "app/CaseLoader.hpp"
+#include "io/TimeDirectory.hpp"
+#include "time/RunTime.hpp"
+
+#include <chrono>
+#include <deque>
+#include <filesystem>
+#include <iosfwd>
+#include <string>
+
+namespace sluice {
+
+template <int D> class TimeLoop {
+public:
+    TimeLoop(const std::filesystem::path& caseDir, const ControlDict& control, LoadedCase<D>& loaded, std::ostream& log);
+    // Runs to endTime (or a stop) and returns the exit status: 0, 1 after a failed check, 128 + N on signal N.
+    int run();
+
+private:
+    using Clock = std::chrono::steady_clock;
+    void sample();                                 // the function objects, on one snapshot
+    std::string write(const TimeState<D>& state);  // a time directory, named apart from the last; purgeWrite
+    void writeCurrent();
+    int stopOnFailedCheck(const std::string& failure);
+    void logProgress();
+    void logEnd() const;
+
+    std::filesystem::path caseDir_;
+    LoadedCase<D>& case_;
+    Simulation<D>& sim_;
+    RunTime runTime_;
+    std::ostream& log_;
+    std::deque<std::string> written_;   // the times this run wrote, oldest first: purgeWrite removes only these
+    double writtenTime_;                // the latest time on disk
+    TimeState<D> lastGood_;             // a recent state that passed the checks
+    Clock::time_point wallStart_, lastLog_;
+    double t0_;
+    long acoustic0_;
+};
+
+} // namespace sluice
