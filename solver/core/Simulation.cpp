@@ -190,8 +190,7 @@ template <int D> void Simulation<D>::freezeGeometry() {
         const auto& ns = neighbours_;
         stats_.closestPair = std::min(stats_.closestPair, minOf(P.nFluid, [&](std::size_t i) {
             double r = std::numeric_limits<double>::infinity();
-            for (std::size_t k = ns.rowBegin(i); k < ns.rowEnd(i); ++k)
-                r = std::min(r, grid_.separation(P.pos[i], P.pos[ns.neighbours()[k]]).norm());
+            ns.forEachNeighbour(i, P.pos, Row::all, [&](const Neighbour<D>& n) { r = std::min(r, n.d.norm()); });
             return r;
         }));
     }
@@ -207,11 +206,10 @@ template <int D> void Simulation<D>::computeDivergenceCorrection() {
     correction_.resize(P.nFluid);
     forEach(P.nFluid, [&](std::size_t i) {
         Eigen::Matrix<double, D, D> M = Eigen::Matrix<double, D, D>::Zero();
-        for (std::size_t k = ns.rowBegin(i); k < ns.rowEnd(i); ++k) {
-            const std::uint32_t j = ns.neighbours()[k];
-            const auto g = pairGeometry(grid_.separation(P.pos[i], P.pos[j]), kernel_);
-            M += (P.mass[j] / P.rho[j] * g.r * g.dW) * (g.e * g.e.transpose());
-        }
+        ns.forEachNeighbour(i, P.pos, Row::all, [&](const Neighbour<D>& n) {
+            const auto g = pairGeometry(n.d, kernel_);
+            M += (P.mass[n.j] / P.rho[n.j] * g.r * g.dW) * (g.e * g.e.transpose());
+        });
         const Eigen::Matrix<double, D, D> B = -M.inverse();
         const double trace = B.trace() / D;
         correction_[i] = (trace > 0.5 && trace < 2.0 && B.allFinite()) ? B : Eigen::Matrix<double, D, D>::Identity();
@@ -225,11 +223,11 @@ template <int D> void Simulation<D>::cachePairGeometry() {
     pairCache_.resize(ns.listSize());
     const double closest = minOf(P.nFluid, [&](std::size_t i) {
         double r = std::numeric_limits<double>::infinity();
-        for (std::size_t k = ns.rowBegin(i); k < ns.rowEnd(i); ++k) {
-            const auto g = pairGeometry(grid_.separation(P.pos[i], P.pos[ns.neighbours()[k]]), kernel_);
-            pairCache_[k] = CompactGeometry<D>::from(g);
+        ns.forEachNeighbour(i, P.pos, Row::all, [&](const Neighbour<D>& n) {
+            const auto g = pairGeometry(n.d, kernel_);
+            pairCache_[n.k] = CompactGeometry<D>::from(g);
             r = std::min(r, g.r);
-        }
+        });
         return r;
     });
     stats_.closestPair = std::min(stats_.closestPair, closest);

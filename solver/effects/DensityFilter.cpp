@@ -19,12 +19,11 @@ template <int D> std::pair<double, double> shepardSums(const Simulation<D>& sim,
     const auto& W = sim.kernel();
     const double w0 = W.W(0.0);
     double mass = P.mass[i] * w0, volume = P.mass[i] / P.rho[i] * w0;
-    for (std::size_t k = ns.rowBegin(i); k < ns.wallBegin(i); ++k) {
-        const std::uint32_t j = ns.neighbours()[k];
-        const double w = W.W(ns.box().separation(P.pos[i], P.pos[j]).norm());
-        mass += P.mass[j] * w;
-        volume += P.mass[j] / P.rho[j] * w;
-    }
+    ns.forEachNeighbour(i, P.pos, Row::fluid, [&](const Neighbour<D>& n) {
+        const double w = W.W(n.d.norm());
+        mass += P.mass[n.j] * w;
+        volume += P.mass[n.j] / P.rho[n.j] * w;
+    });
     return {mass, volume};
 }
 

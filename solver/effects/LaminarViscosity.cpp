@@ -32,21 +32,19 @@ public:
         const auto& P = sim.particles();
         const auto& ns = sim.neighbours();
         const auto& W = sim.kernel();
-        const std::uint32_t* list = ns.neighbours();
         const double eps = 0.01 * W.h();
         auto& acc = sim.priorAcceleration();
         tbb::parallel_for(tbb::blocked_range<std::size_t>(0, P.nFluid), [&](const auto& range) {
             for (std::size_t i = range.begin(); i != range.end(); ++i) {
                 Vec<D> sum = Vec<D>::Zero();
-                for (std::size_t k = ns.rowBegin(i); k < ns.rowEnd(i); ++k) {
-                    const std::uint32_t j = list[k];
-                    const bool wall = k >= ns.wallBegin(i);
-                    if (wall && !noSlip_[P.material[j]]) continue;
-                    const double r = ns.box().separation(P.pos[i], P.pos[j]).norm();
+                ns.forEachNeighbour(i, P.pos, Row::all, [&](const Neighbour<D>& n) {
+                    const std::uint32_t j = n.j;
+                    if (n.wall && !noSlip_[P.material[j]]) return;
+                    const double r = n.d.norm();
                     // A no-slip wall's mirrored velocity 2 v_w - v_i (WallModel) makes v_iw twice v_i - v_w.
-                    const Vec<D> vij = wall ? Vec<D>(2.0 * (P.vel[i] - P.vel[j])) : Vec<D>(P.vel[i] - P.vel[j]);
+                    const Vec<D> vij = n.wall ? Vec<D>(2.0 * (P.vel[i] - P.vel[j])) : Vec<D>(P.vel[i] - P.vel[j]);
                     sum += (P.mass[j] / P.rho[j] * W.dW(r) / (r + eps)) * vij;
-                }
+                });
                 acc[i] += 2.0 * mu_[static_cast<std::size_t>(P.material[i])] / P.rho[i] * sum;
             }
         });

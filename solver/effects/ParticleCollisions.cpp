@@ -38,17 +38,16 @@ public:
         tbb::parallel_for(tbb::blocked_range<std::size_t>(0, P.nFluid), [&](const auto& range) {
             for (std::size_t i = range.begin(); i != range.end(); ++i) {
                 Vec<D> dv = Vec<D>::Zero();
-                for (std::size_t k = ns.rowBegin(i); k < ns.rowEnd(i); ++k) {
-                    const std::uint32_t j = ns.neighbours()[k];
-                    const Vec<D> d = ns.box().separation(P.pos[i], P.pos[j]);
-                    const double r = d.norm();
-                    if (r == 0) continue;
-                    const Vec<D> n = d / r;
+                ns.forEachNeighbour(i, P.pos, Row::all, [&](const Neighbour<D>& nb) {
+                    const std::uint32_t j = nb.j;
+                    const double r = nb.d.norm();
+                    if (r == 0) return;
+                    const Vec<D> n = nb.d / r;
                     const double approach = -(P.vel[i] - P.vel[j]).dot(n);
-                    if (approach <= 0 || r - approach * dt >= reach) continue;
-                    const double share = j < P.nFluid ? P.mass[j] / (P.mass[i] + P.mass[j]) : 1.0;
+                    if (approach <= 0 || r - approach * dt >= reach) return;
+                    const double share = nb.wall ? 1.0 : P.mass[j] / (P.mass[i] + P.mass[j]);
                     dv += ((1 + restitution_) * share * approach) * n;
-                }
+                });
                 impulse_[i] = dv;
             }
         });

@@ -18,11 +18,10 @@ public:
         const auto& W = sim.kernel();
         const double rho0 = sim.eosOf(i).rho0();
         double sum = P.mass[i] * W.W(0.0);
-        for (std::size_t k = ns.rowBegin(i); k < ns.rowEnd(i); ++k) {
-            const std::uint32_t j = ns.neighbours()[k];
-            const double m = k < ns.wallBegin(i) ? P.mass[j] : rho0 * P.mass[j] / P.rho[j];
-            sum += m * W.W(ns.box().separation(P.pos[i], P.pos[j]).norm());
-        }
+        ns.forEachNeighbour(i, P.pos, Row::all, [&](const Neighbour<D>& n) {
+            const double m = n.wall ? rho0 * P.mass[n.j] / P.rho[n.j] : P.mass[n.j];
+            sum += m * W.W(n.d.norm());
+        });
         return sum * inverseLatticeSum_;
     }
 

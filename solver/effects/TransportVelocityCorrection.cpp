@@ -27,11 +27,10 @@ public:
         tbb::parallel_for(tbb::blocked_range<std::size_t>(0, P.nFluid), [&](const auto& range) {
             for (std::size_t i = range.begin(); i != range.end(); ++i) {
                 Vec<D> sum = Vec<D>::Zero();
-                for (std::size_t k = ns.rowBegin(i); k < ns.rowEnd(i); ++k) {
-                    const std::uint32_t j = ns.neighbours()[k];
-                    const auto g = pairGeometry(ns.box().separation(P.pos[i], P.pos[j]), W);
-                    sum -= (2.0 * P.mass[j] / P.rho[j] * g.dW) * g.e;   // grad_i W_ij = -W'(r) e_ij
-                }
+                ns.forEachNeighbour(i, P.pos, Row::all, [&](const Neighbour<D>& n) {
+                    const auto g = pairGeometry(n.d, W);
+                    sum -= (2.0 * P.mass[n.j] / P.rho[n.j] * g.dW) * g.e;   // grad_i W_ij = -W'(r) e_ij
+                });
                 shift_[i] = coefficient_ * h * h * sum;
             }
         });

@@ -44,25 +44,22 @@ public:
         tbb::parallel_for(tbb::blocked_range<std::size_t>(0, P.nFluid), [&](const auto& range) {
             for (std::size_t i = range.begin(); i != range.end(); ++i) {
                 Vec<D> s = Vec<D>::Zero();
-                for (std::size_t k = ns.wallBegin(i); k < ns.rowEnd(i); ++k) {
-                    const std::uint32_t j = ns.neighbours()[k];
-                    if (!friction_[P.material[j]]) continue;
-                    const Vec<D> d = ns.box().separation(P.pos[i], P.pos[j]);
-                    const double r = d.norm();
-                    if (r > 0) s -= (P.mass[j] / P.rho[j] * W.dW(r) / r) * d;
-                }
+                ns.forEachNeighbour(i, P.pos, Row::walls, [&](const Neighbour<D>& n) {
+                    if (!friction_[P.material[n.j]]) return;
+                    const double r = n.d.norm();
+                    if (r > 0) s -= (P.mass[n.j] / P.rho[n.j] * W.dW(r) / r) * n.d;
+                });
                 const double surface = s.norm();
                 if (surface == 0) continue;
                 const Vec<D> n = s / surface;
                 // The wall's surface lies dx/2 beyond its first row of particles; the nearest one gives y and v_w.
                 double y = std::numeric_limits<double>::infinity();
                 Vec<D> vw = Vec<D>::Zero();
-                for (std::size_t k = ns.wallBegin(i); k < ns.rowEnd(i); ++k) {
-                    const std::uint32_t j = ns.neighbours()[k];
-                    if (!friction_[P.material[j]]) continue;
-                    const double height = ns.box().separation(P.pos[i], P.pos[j]).dot(n) - 0.5 * dx;
-                    if (height < y) y = height, vw = P.vel[j];
-                }
+                ns.forEachNeighbour(i, P.pos, Row::walls, [&](const Neighbour<D>& w) {
+                    if (!friction_[P.material[w.j]]) return;
+                    const double height = w.d.dot(n) - 0.5 * dx;
+                    if (height < y) y = height, vw = P.vel[w.j];
+                });
                 const Vec<D> relative = P.vel[i] - vw;
                 const Vec<D> along = relative - relative.dot(n) * n;
                 const double U = along.norm();

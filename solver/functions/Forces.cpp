@@ -75,12 +75,10 @@ private:
             [&](const auto& r, Sums acc) {
                 for (std::size_t i = r.begin(); i != r.end(); ++i) {
                     const PairState L{P.rho[i], P.p[i], s.eosOf(i).soundSpeed(P.rho[i])};
-                    for (std::size_t k = ns.wallBegin(i); k < ns.rowEnd(i); ++k) {
-                        const std::uint32_t w = ns.neighbours()[k];
-                        if (P.material[w] != index_) continue;
-                        const Vec<D> separation = s.grid().separation(P.pos[i], P.pos[w]);
-                        if (separation.squaredNorm() == 0) continue;
-                        const auto g = pairGeometry(separation, s.kernel());
+                    ns.forEachNeighbour(i, P.pos, Row::walls, [&](const Neighbour<D>& n) {
+                        const std::uint32_t w = n.j;
+                        if (P.material[w] != index_ || n.d.squaredNorm() == 0) return;
+                        const auto g = pairGeometry(n.d, s.kernel());
                         const double Vw = P.mass[w] / P.rho[w];
                         const Vec<D> f = (-P.mass[i] * (Vw * walls.pairPressure(scheme, i, w, L, P.vel[i], g) * g.dW) / L.rho) * g.e;
                         const Vec<D> arm = P.pos[w] - CofR_;
@@ -90,7 +88,7 @@ private:
                         } else {
                             acc.template tail<3>() += arm.cross(f);
                         }
-                    }
+                    });
                 }
                 return acc;
             },

@@ -68,10 +68,10 @@ void wallNormals(const Particles<D>& P, const NeighbourSearch<D>& ns, const Kern
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, P.nFluid), [&](const auto& range) {
         for (std::size_t i = range.begin(); i != range.end(); ++i) {
             Vec<D> sum = Vec<D>::Zero();
-            for (std::size_t k = ns.wallBegin(i); k < ns.rowEnd(i); ++k) {
-                const auto g = pairGeometry(ns.box().separation(P.pos[i], P.pos[ns.neighbours()[k]]), kernel);
+            ns.forEachNeighbour(i, P.pos, Row::walls, [&](const Neighbour<D>& w) {
+                const auto g = pairGeometry(w.d, kernel);
                 sum += g.dW * g.e;   // -grad_i W_iw = W'(r) e_iw, e_iw towards the wall and W' < 0
-            }
+            });
             const double norm = sum.norm();
             out[i] = norm > 0 ? Vec<D>(sum / norm) : Vec<D>::Zero();
         }

@@ -31,6 +31,19 @@ template <int D> struct Box {
     }
 };
 
+// One neighbour j of a fluid particle i, as forEachNeighbour hands it over: its place k in the list (for arrays
+// indexed like the list, the pair cache), whether it is a wall particle, and the separation x_i - x_j (the minimum
+// image on periodic axes).
+template <int D> struct Neighbour {
+    std::size_t k;
+    std::uint32_t j;
+    bool wall;
+    Vec<D> d;
+};
+
+// Which part of a row to walk.
+enum class Row { fluid, walls, all };
+
 template <int D> class NeighbourSearch {
 public:
     NeighbourSearch(const Box<D>& box, double cutoff);
@@ -44,6 +57,16 @@ public:
     std::size_t wallBegin(std::size_t i) const { return rowStart_[i] + fluidCount_[i]; }
     std::size_t rowEnd(std::size_t i) const { return rowStart_[i] + fluidCount_[i] + wallCount_[i]; }
     const std::uint32_t* neighbours() const { return list_.data(); }
+    // Calls f(const Neighbour<D>&) for each neighbour in part `part` of fluid particle i's row, at positions
+    // `pos`: the one loop that effects and passes walking a row use (the fused pair passes stream the cache).
+    template <class F> void forEachNeighbour(std::size_t i, const std::vector<Vec<D>>& pos, Row part, F&& f) const {
+        const std::size_t begin = part == Row::walls ? wallBegin(i) : rowBegin(i);
+        const std::size_t end = part == Row::fluid ? wallBegin(i) : rowEnd(i), walls = wallBegin(i);
+        for (std::size_t k = begin; k < end; ++k) {
+            const std::uint32_t j = list_[k];
+            f(Neighbour<D>{k, j, k >= walls, box_.separation(pos[i], pos[j])});
+        }
+    }
     // The size of the list, rows and the headroom between them: arrays indexed like the list need this size.
     std::size_t listSize() const { return list_.size(); }
     std::size_t pairCount() const;
