@@ -1,4 +1,4 @@
-// Particle collisions, run through a Simulation as the solver runs them (refresh the lists, correctVelocity):
+// Particle collisions, run through a Simulation as the solver runs them (refresh the lists, the collide stage):
 // a pair that approaches and would come closer than d_c within the coming advection step collides as two
 // bodies do. Checked against the laws of a two-body collision: momentum is kept, the normal relative velocity
 // becomes -e times what it was, the tangential velocities are untouched, kinetic energy falls by
