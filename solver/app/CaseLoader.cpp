@@ -97,8 +97,8 @@ template <int D>
 LoadedCase<D> loadCase(const fs::path& caseDir, const ControlDict& control, const CaseSetup& base,
                        const std::string& startName, std::ostream& log) {
     TimeState<D> start = readTimeDirectory<D>(caseDir / startName);
-    LoadedCase<D> c{base, startName, nullptr, {}};
-    CaseSetup& setup = c.setup;
+    LoadedCase<D> c{startName, nullptr, {}};
+    CaseSetup setup = base;
     setup.dx = start.info.spacing;
     if (!(setup.dx > 0)) throw CaseError(fmt::format("{}/time: key 'spacing': missing or not positive", startName));
     setup.hasWalls = start.particles.nWall() > 0;

@@ -12,8 +12,8 @@
 
 namespace sluice {
 
+// The case's setup, with the spacing, the walls and the fixed step of the start time, is the simulation's.
 template <int D> struct LoadedCase {
-    CaseSetup setup;            // with the spacing, the walls and the fixed step of the start time
     std::string startName;      // the start time directory
     std::unique_ptr<Simulation<D>> simulation;
     std::vector<std::unique_ptr<FunctionObject<D>>> functions;

@@ -35,7 +35,7 @@ std::string schemeLine(const SphSchemes& s, double h) {
 template <int D>
 void logCase(const fs::path& caseDir, const ControlDict& control, const LoadedCase<D>& c, int threads, std::ostream& log) {
     const Simulation<D>& sim = *c.simulation;
-    const CaseSetup& setup = c.setup;
+    const CaseSetup& setup = sim.setup();
     fmt::print(log, "Case       : {}\nStart time : {} (directory {})\nThreads    : {}\n", fs::absolute(caseDir).string(),
                sim.time(), c.startName, threads);
     fmt::print(log, "Particles  : {} fluid, {} wall, {}-D, dx = {} m\nScheme     : {}\n", sim.particles().nFluid,

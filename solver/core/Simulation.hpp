@@ -66,7 +66,6 @@ public:
     FluidStates fluidStates() const { return {eos_.data(), eos_.size() > 1 ? particles_.material.data() : nullptr}; }
     const CaseSetup& setup() const { return setup_; }
     std::vector<Vec<D>>& priorAcceleration() { return accPrior_; }
-    const std::vector<Vec<D>>& priorAcceleration() const { return accPrior_; }
     // The walls as the pair passes see them in this advection step.
     WallModel<D> wallModel() const {
         return {&particles_, fluidStates(), accPrior_.data(), setup_.hasWalls ? wallNormal_.data() : nullptr};

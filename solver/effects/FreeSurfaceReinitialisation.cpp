@@ -11,6 +11,8 @@
 //     for flows without a free surface: the density cannot drift as the particle lattice deforms.
 #include "effects/SummationDensity.hpp"
 
+#include <optional>
+
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
@@ -30,7 +32,8 @@ public:
     std::string parameters() const override { return "every advection step"; }
 
     void filterDensity(Simulation<D>& sim, const StepContext&) override {
-        const SummationDensity<D> summation(sim.setup());   // needs the spacing, known once the particles are read
+        if (!summation_) summation_.emplace(sim.setup());   // needs the spacing, known once the particles are read
+        const SummationDensity<D>& summation = *summation_;
         auto& P = sim.mutableParticles();
         auto& next = sim.scratch();
         next.resize(P.nFluid);
@@ -48,6 +51,9 @@ public:
         std::copy(next.begin(), next.end(), P.rho.begin());
         sim.updateFromDensity();
     }
+
+private:
+    std::optional<SummationDensity<D>> summation_;
 };
 
 template <int D> using FreeSurfaceReinitialisation = DensityReinitialisation<D, true>;
