@@ -62,7 +62,8 @@ public:
     const Kernel& kernel() const { return kernel_; }
     // The equation of state of each fluid, and of particle i (by its material).
     const std::vector<EquationOfState>& equationsOfState() const { return eos_; }
-    const EquationOfState& eosOf(std::size_t i) const { return eos_[static_cast<std::size_t>(particles_.material[i])]; }
+    // With one fluid no material is read: the per-particle loops of every sub-step stream one array less.
+    const EquationOfState& eosOf(std::size_t i) const { return fluidStates().of(i); }
     FluidStates fluidStates() const { return {eos_.data(), eos_.size() > 1 ? particles_.material.data() : nullptr}; }
     const CaseSetup& setup() const { return setup_; }
     std::vector<Vec<D>>& priorAcceleration() { return accPrior_; }
