@@ -3,11 +3,13 @@
 // this run's own; bytes_per_particle is the peak above the process's size before any particle was made, over
 // all particles (fluid and wall). benchmarks/runThroughput runs the sizes and thread counts of the README.
 #include "ParticleGenerator.hpp"
+#include "app/CaseLoader.hpp"
 #include "app/RunCase.hpp"
 #include "case/Arguments.hpp"
 #include "core/Simulation.hpp"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 #include <tbb/global_control.h>
 
 #include <sys/resource.h>
@@ -16,6 +18,7 @@
 #include <cmath>
 #include <fstream>
 #include <iostream>
+#include <sstream>
 
 namespace fs = std::filesystem;
 using namespace sluice;
@@ -57,28 +60,25 @@ int main(int argc, char** argv) {
         text.replace(at + 1, text.find('\n', at + 1) - at - 1, fmt::format("dx: {}", dx));
         std::ofstream(dir / "system/particleDict") << text;
 
-        CaseSetup setup = CaseSetup::read(dir);
-        auto generated = [&] {
+        // The case is loaded as sluice loads it: its 0/ written, then read back with the case's own checks.
+        auto loaded = [&] {
             try {
-                auto g = generateParticles<2>(dir);
+                const auto generated = generateParticles<2>(dir);
+                writeTimeDirectory<2>(dir, "0", {{0.0, 0, 0.0, generated.dx}, generated.particles, std::nullopt});
+                std::ostringstream warnings;
+                auto c = loadCase<2>(dir, ControlDict::read(dir), CaseSetup::read(dir), "0", warnings);
                 fs::remove_all(dir);
-                return g;
+                return c;
             } catch (...) {
                 fs::remove_all(dir);
                 throw;
             }
         }();
-        setup.dx = generated.dx;
-        setup.hasWalls = generated.particles.nWall() > 0;
-        const std::size_t nFluid = generated.particles.nFluid;
-        Box<2> grid;
-        grid.lo = generated.particles.pos[0];
-        grid.hi = grid.lo;
-        for (const auto& x : generated.particles.pos) grid.lo = grid.lo.cwiseMin(x), grid.hi = grid.hi.cwiseMax(x);
-        const double support = 2.0 * setup.schemes.hOverDx * setup.dx;   // the margin the solver gives its grid
-        grid.lo.array() -= support;
-        grid.hi.array() += support;
-        Simulation<2> sim(setup, std::move(generated.particles), grid, 0.0, 0);
+        Simulation<2>& sim = *loaded.simulation;
+        const std::size_t nFluid = sim.particles().nFluid;
+        std::vector<std::string> effects;
+        for (const auto& e : sim.effects()) effects.push_back(e->name());
+        fmt::print("effects: {}\n", fmt::join(effects, ", "));
 
         Particles<2> lastGood;
         const auto start = std::chrono::steady_clock::now();

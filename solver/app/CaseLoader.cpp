@@ -79,38 +79,41 @@ void checkParticles(const CaseSetup& setup, const Particles<D>& P, const std::st
 
 // Each particle's material names a fluid or a wall body of the case.
 template <int D> void checkMaterials(const CaseSetup& setup, const Particles<D>& P, const std::string& startName) {
-    for (std::size_t i = 0; i < P.nFluid; ++i)
-        if (P.material[i] < 0 || P.material[i] >= static_cast<int>(setup.physics.fluids.size()))
-            throw CaseError(fmt::format("{}/particles.vtp: fluid particle {} is of fluid {}, but "
-                                        "constant/physicalProperties lists {} fluid(s)",
-                                        startName, P.id[i], P.material[i], setup.physics.fluids.size()));
-    for (std::size_t w = P.nFluid; w < P.size(); ++w)
-        if (P.material[w] < 0 || P.material[w] >= static_cast<int>(setup.physics.walls.size()))
-            throw CaseError(fmt::format("{}/particles.vtp: wall particle {} belongs to body {}, but "
-                                        "constant/physicalProperties lists {} wall(s)",
-                                        startName, P.id[w], P.material[w], setup.physics.walls.size()));
+    for (std::size_t i = 0; i < P.size(); ++i) {
+        const bool fluid = P.kind[i] == Kind::fluid;
+        const std::size_t count = fluid ? setup.physics.fluids.size() : setup.physics.walls.size();
+        if (P.material[i] < 0 || P.material[i] >= static_cast<int>(count))
+            throw CaseError(fmt::format("{}/particles.vtp: {} particle {} is of {} {}, but constant/physicalProperties "
+                                        "lists {} {}(s)", startName, fluid ? "fluid" : "wall", P.id[i],
+                                        fluid ? "fluid" : "body", P.material[i], count, fluid ? "fluid" : "wall"));
+    }
 }
 
 } // namespace
 
 template <int D>
-LoadedCase<D> loadCase(const fs::path& caseDir, const ControlDict& control, const CaseSetup& base,
-                       const std::string& startName, std::ostream& log) {
-    TimeState<D> start = readTimeDirectory<D>(caseDir / startName);
-    LoadedCase<D> c{startName, nullptr, {}};
-    CaseSetup setup = base;
-    setup.dx = start.info.spacing;
-    if (!(setup.dx > 0)) throw CaseError(fmt::format("{}/time: key 'spacing': missing or not positive", startName));
-    setup.hasWalls = start.particles.nWall() > 0;
-    setup.acousticStep = control.deltaT;
-    if (start.particles.nFluid == 0) throw CaseError(fmt::format("{}: the case has no fluid particles", startName));
-    checkMaterials(setup, start.particles, startName);
-    checkParticles(setup, start.particles, startName, log);
-    const double support = setup.schemes.hOverDx * setup.dx * 2.0;
+CaseTime<D> readCaseTime(const fs::path& caseDir, const CaseSetup& base, const std::string& timeName) {
+    CaseTime<D> t{base, readTimeDirectory<D>(caseDir / timeName), {}};
+    const auto& P = t.state.particles;
+    t.setup.dx = t.state.info.spacing;
+    if (!(t.setup.dx > 0)) throw CaseError(fmt::format("{}/time: key 'spacing': missing or not positive", timeName));
+    t.setup.hasWalls = P.nWall() > 0;
+    if (P.nFluid == 0) throw CaseError(fmt::format("{}: the case has no fluid particles", timeName));
+    checkMaterials(t.setup, P, timeName);
     // A domain in physicalProperties is the grid; otherwise the grid the run started with, kept in every time
     // directory, so that a restart bins the particles as the straight run did.
-    const Box<D> grid = setup.physics.domainMin || !start.grid ? caseGrid(setup.physics, start.particles, support)
-                                                             : *start.grid;
+    const double support = caseKernel(t.setup, D).support();
+    t.grid = t.setup.physics.domainMin || !t.state.grid ? caseGrid(t.setup.physics, P, support) : *t.state.grid;
+    return t;
+}
+
+template <int D>
+LoadedCase<D> loadCase(const fs::path& caseDir, const ControlDict& control, const CaseSetup& base,
+                       const std::string& startName, std::ostream& log) {
+    auto [setup, start, grid] = readCaseTime<D>(caseDir, base, startName);
+    LoadedCase<D> c{startName, nullptr, {}};
+    setup.acousticStep = control.deltaT;
+    checkParticles(setup, start.particles, startName, log);
     try {
         c.simulation = std::make_unique<Simulation<D>>(setup, std::move(start.particles), grid, start.info.time,
                                                        start.info.step);
@@ -128,6 +131,8 @@ LoadedCase<D> loadCase(const fs::path& caseDir, const ControlDict& control, cons
     return c;
 }
 
+template CaseTime<2> readCaseTime<2>(const fs::path&, const CaseSetup&, const std::string&);
+template CaseTime<3> readCaseTime<3>(const fs::path&, const CaseSetup&, const std::string&);
 template LoadedCase<2> loadCase<2>(const fs::path&, const ControlDict&, const CaseSetup&, const std::string&, std::ostream&);
 template LoadedCase<3> loadCase<3>(const fs::path&, const ControlDict&, const CaseSetup&, const std::string&, std::ostream&);
 

@@ -1,8 +1,6 @@
 #include "app/PostProcess.hpp"
 
-#include "core/Simulation.hpp"
-#include "functions/FunctionObject.hpp"
-#include "io/TimeDirectory.hpp"
+#include "app/CaseLoader.hpp"
 #include "io/TimeSelection.hpp"
 
 #include <fmt/format.h>
@@ -46,20 +44,13 @@ std::string timesText(const TimeList& times) {
 }
 
 template <int D>
-int run(const fs::path& caseDir, const std::string& name, const Dict& entry, CaseSetup& setup, const TimeList& times,
-        std::ostream& log) {
+int run(const fs::path& caseDir, const std::string& name, const Dict& entry, const CaseSetup& setup,
+        const TimeList& times, std::ostream& log) {
     const auto function = makeFunction<D>(entry, {name, caseDir, times.front().second, &setup, true});
     for (const auto& [time, timeName] : times) {
-        const TimeState<D> state = readTimeDirectory<D>(caseDir / timeName);
-        setup.dx = state.info.spacing;
-        if (!(setup.dx > 0)) throw CaseError(fmt::format("{}/time: key 'spacing': missing or not positive", timeName));
-        if (state.particles.nFluid == 0) throw CaseError(fmt::format("{}: the case has no fluid particles", timeName));
-        const Kernel kernel = caseKernel(setup, D);
-        // The grid the solver used: the domain where physicalProperties gives one, else the one the time keeps.
-        const Box<D> grid = setup.physics.domainMin || !state.grid
-                                ? caseGrid(setup.physics, state.particles, kernel.support())
-                                : *state.grid;
-        const Snapshot<D> snapshot(state.info.time, state.particles, kernel, grid, setup);
+        const CaseTime<D> t = readCaseTime<D>(caseDir, setup, timeName);
+        const Kernel kernel = caseKernel(t.setup, D);
+        const Snapshot<D> snapshot(t.state.info.time, t.state.particles, kernel, t.grid, t.setup);
         function->execute(snapshot);
         fmt::print(log, "Time = {}\n", timeName);
     }
@@ -71,7 +62,7 @@ int run(const fs::path& caseDir, const std::string& name, const Dict& entry, Cas
 
 int postProcess(const fs::path& caseDir, const PostProcessOptions& options, std::ostream& log) {
     const ControlDict control = ControlDict::read(caseDir);
-    CaseSetup setup = CaseSetup::read(caseDir);
+    const CaseSetup setup = CaseSetup::read(caseDir);
     const Dict entry = functionEntry(control, options.function);
 
     const TimeList all = listTimes(caseDir);

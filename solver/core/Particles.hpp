@@ -1,15 +1,21 @@
 #pragma once
-// Particle storage as a structure of arrays. Every particle carries its material: for a fluid particle its
-// fluid (an index into physicalProperties `fluids`), for a wall particle its body (an index into `walls`). The
-// kind is still the storage range: fluid first, [0, nFluid), walls after it, so that the loops over the fluid
-// are dense (the VTK files write it as the `kind` array). Arrays are reordered together (by cell, for
-// memory locality); `id` keeps each particle's identity across reorderings, for output and restart.
+// Particle storage as a structure of arrays. Every particle carries its kind (fluid or wall) and its material:
+// for a fluid particle its fluid (an index into physicalProperties `fluids`), for a wall particle its body (an
+// index into `walls`). What a particle is comes from `kind`, never from its index: the neighbour search and the
+// wall model read it. The fluid that the solver advances is stored first, [0, nFluid), so that the loops over
+// it are dense; a particle past it is a wall, or a fluid neighbour the solver does not advance (a ghost from
+// another process, a particle waiting at an inlet). Arrays are reordered together (by cell, for memory
+// locality, which also moves a particle whose kind changed into its range); `id` keeps each particle's identity
+// across reorderings, for output and restart.
 #include "core/Vector.hpp"
 
+#include <algorithm>
 #include <cstdint>
 #include <vector>
 
 namespace sluice {
+
+enum class Kind : std::uint8_t { fluid = 0, wall = 1 };
 
 template <int D> struct Particles {
     std::vector<Vec<D>> pos;
@@ -21,7 +27,8 @@ template <int D> struct Particles {
     std::vector<Vec<D>> acc;    // dv/dt of the last momentum pass
     std::vector<std::int64_t> id;
     std::vector<std::int32_t> material;   // fluid: its fluid; wall: its body
-    std::size_t nFluid = 0;
+    std::vector<Kind> kind;
+    std::size_t nFluid = 0;                // the advanced fluid, stored first
 
     std::size_t size() const { return pos.size(); }
     std::size_t nWall() const { return size() - nFluid; }
@@ -36,11 +43,19 @@ template <int D> struct Particles {
         acc.resize(n, Vec<D>::Zero());
         id.resize(n, 0);
         material.resize(n, 0);
+        kind.resize(n, Kind::fluid);
+    }
+    // nFluid fluid particles followed by nWall wall particles, all other fields zero: how builders lay them out.
+    void layOut(std::size_t fluid, std::size_t walls) {
+        resize(fluid + walls);
+        std::fill(kind.begin(), kind.begin() + static_cast<long>(fluid), Kind::fluid);
+        std::fill(kind.begin() + static_cast<long>(fluid), kind.end(), Kind::wall);
+        nFluid = fluid;
     }
 
     // Applies `f(array)` to every per-particle array, so that reordering cannot forget one.
     template <class F> void forEachArray(F&& f) {
-        f(pos); f(vel); f(rho); f(p); f(mass); f(drho); f(acc); f(id); f(material);
+        f(pos); f(vel); f(rho); f(p); f(mass); f(drho); f(acc); f(id); f(material); f(kind);
     }
 };
 

@@ -107,6 +107,7 @@ Simulation<D>::Simulation(const CaseSetup& setup, Particles<D> particles, const 
     accPrior_.assign(particles_.nFluid, Vec<D>::Zero());
     for (int k = 0; k < D; ++k) gravity_[k] = setup.physics.gravity[k];
     for (auto& e : effects_) e->initialise(*this);
+    for (const auto& e : effects_) wallSpeed_ = std::max(wallSpeed_, e->maxWallSpeed());
     updateFromDensity();
     watch([](std::size_t) {});
 }
@@ -153,7 +154,7 @@ template <int D> void Simulation<D>::updateFromDensity() {
 
 template <int D> double Simulation<D>::advectionStepSize() const {
     const double h = kernel_.h();
-    double dt = setup_.schemes.advectionCFL * h / std::max(stats_.maxSpeed, setup_.physics.referenceSpeed());
+    double dt = setup_.schemes.advectionCFL * h / std::max({stats_.maxSpeed, wallSpeed_, setup_.physics.referenceSpeed()});
     for (const auto& e : effects_) dt = std::min(dt, e->maxAdvectionStep(*this));
     if (!setup_.schemes.dualCriteria) dt = std::min(dt, acousticStepSize());
     return dt;
@@ -164,7 +165,7 @@ template <int D> double Simulation<D>::acousticStepSize() const {
 }
 
 template <int D> double Simulation<D>::acousticLimit() const {
-    return setup_.schemes.acousticCFL * kernel_.h() / (setup_.physics.maxSoundSpeed() + stats_.maxSpeed);
+    return setup_.schemes.acousticCFL * kernel_.h() / (setup_.physics.maxSoundSpeed() + std::max(stats_.maxSpeed, wallSpeed_));
 }
 
 template <int D> void Simulation<D>::refreshNeighbours() {
@@ -178,14 +179,14 @@ template <int D> void Simulation<D>::refreshNeighbours() {
         neighbours_.sortByCell(P);
         updateFromDensity();
     }
-    neighbours_.build(P.pos, P.nFluid);
+    neighbours_.build(P);
 }
 
 template <int D> void Simulation<D>::freezeGeometry() {
     if (setup_.schemes.geometry == GeometryMode::frozen) {
         cachePairGeometry();
     } else {
-        posAtBuild_.assign(particles_.pos.begin(), particles_.pos.begin() + static_cast<long>(particles_.nFluid));
+        posAtBuild_ = particles_.pos;   // walls included: a moving body's particles may cross the skin too
         const auto& P = particles_;
         const auto& ns = neighbours_;
         stats_.closestPair = std::min(stats_.closestPair, minOf(P.nFluid, [&](std::size_t i) {
@@ -303,10 +304,10 @@ template <int D> template <class Geometry> void Simulation<D>::acousticStep(doub
     ++stats_.acousticSteps;
 
     if (setup_.schemes.geometry == GeometryMode::updated) {
-        const auto [moved, ok] = maxOf(n, [&](std::size_t i) { return (P.pos[i] - posAtBuild_[i]).norm(); });
+        const auto [moved, ok] = maxOf(P.size(), [&](std::size_t i) { return (P.pos[i] - posAtBuild_[i]).norm(); });
         if (ok && moved > 0.5 * skin_) {
-            neighbours_.build(P.pos, P.nFluid);
-            posAtBuild_.assign(P.pos.begin(), P.pos.begin() + static_cast<long>(n));
+            neighbours_.build(P);
+            posAtBuild_ = P.pos;
         }
     }
 }

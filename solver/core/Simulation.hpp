@@ -107,6 +107,7 @@ private:
     long step_;
     double lastDt_ = 0;
     double skin_ = 0;
+    double wallSpeed_ = 0;                     // the fastest wall particle (Effect::maxWallSpeed)
     StepStatistics stats_;
 };
 

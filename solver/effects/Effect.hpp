@@ -46,6 +46,8 @@ public:
     virtual std::string name() const = 0;
     virtual std::string parameters() const = 0;             // for the log, "nu = 1e-06 m2/s"
     virtual double maxAdvectionStep(const Simulation<D>&) const { return std::numeric_limits<double>::infinity(); }
+    // The fastest of the wall particles it drives: the time step sees the walls' speed as it sees the fluid's.
+    virtual double maxWallSpeed() const { return 0; }
     // False when its dictionary, once read, turns it off (a density filter of type none): it is then not built.
     virtual bool active() const { return true; }
 

@@ -6,6 +6,9 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <cmath>
+
 namespace sluice {
 
 template <int D> class FixedWalls : public Effect<D> {
@@ -22,9 +25,16 @@ public:
         return fmt::format("one-sided Riemann problem, hydrostatic pressure extrapolation; {}", fmt::join(items, ", "));
     }
 
+    double maxWallSpeed() const override {
+        double speed = 0;
+        for (const auto& w : walls_) speed = std::max(speed, std::hypot(w.velocity[0], w.velocity[1], w.velocity[2]));
+        return speed;
+    }
+
     void initialise(Simulation<D>& sim) override {
         auto& P = sim.mutableParticles();
-        for (std::size_t w = P.nFluid; w < P.size(); ++w) {
+        for (std::size_t w = 0; w < P.size(); ++w) {
+            if (P.kind[w] != Kind::wall) continue;
             const auto& wall = walls_.at(static_cast<std::size_t>(P.material[w]));
             for (int k = 0; k < D; ++k) P.vel[w][k] = wall.velocity[k];
             P.acc[w].setZero();

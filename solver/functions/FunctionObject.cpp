@@ -20,7 +20,7 @@ Snapshot<D>::Snapshot(double time, const Particles<D>& particles, const Kernel& 
 template <int D> const NeighbourSearch<D>& Snapshot<D>::neighbours() const {
     std::call_once(neighboursBuilt_, [&] {
         neighbours_ = std::make_unique<NeighbourSearch<D>>(grid_, kernel_.support());
-        neighbours_->build(particles_.pos, particles_.nFluid);
+        neighbours_->build(particles_);
     });
     return *neighbours_;
 }

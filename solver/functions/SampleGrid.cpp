@@ -145,12 +145,7 @@ private:
         const auto dir = this->outputDirectory();
         write(image, dir / file);
         series_.push_back({s.time(), file});
-        std::string text = "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\" "
-                           "byte_order=\"LittleEndian\">\n  <Collection>\n";
-        for (const auto& [t, f] : series_)
-            text += fmt::format("    <DataSet timestep=\"{:.9g}\" group=\"\" part=\"0\" file=\"{}\"/>\n", t, f);
-        text += "  </Collection>\n</VTKFile>\n";
-        writeFileAtomically(dir / (this->name() + ".pvd"), text);
+        writeCollection(dir / (this->name() + ".pvd"), series_);
         out.row(fmt::format("{:.9g},{},{:.9g}", s.time(), file, volume));
     }
 
@@ -167,13 +162,12 @@ private:
         writer->SetDataModeToAppended();
         writer->EncodeAppendedDataOff();
         writer->SetHeaderTypeToUInt64();
-        std::error_code ec;
         if (!writer->Write() || writer->GetErrorCode() != 0) {
-            std::filesystem::remove(tmp, ec);
+            std::error_code ignored;
+            std::filesystem::remove(tmp, ignored);
             throw std::runtime_error(fmt::format("{}: cannot write the file", file.string()));
         }
-        std::filesystem::rename(tmp, file, ec);
-        if (ec) throw std::runtime_error(fmt::format("{}: cannot write the file: {}", file.string(), ec.message()));
+        moveIntoPlace(tmp, file);
     }
 
     Vec<D> min_, max_;

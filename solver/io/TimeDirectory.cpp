@@ -29,6 +29,7 @@
 #include <cmath>
 #include <fstream>
 #include <limits>
+#include <numeric>
 #include <stdexcept>
 #include <system_error>
 
@@ -133,7 +134,7 @@ vtkSmartPointer<Array> scalarArray(const char* name, const std::vector<T>& v) {
 template <int D> void writeParticles(const fs::path& file, const Particles<D>& P) {
     const std::size_t n = P.size();
     for (std::size_t m : {P.vel.size(), P.rho.size(), P.p.size(), P.mass.size(), P.drho.size(), P.acc.size(),
-                          P.id.size(), P.material.size()})
+                          P.id.size(), P.material.size(), P.kind.size()})
         if (m != n)
             throw std::runtime_error(fmt::format("{}: cannot write particle arrays of different lengths",
                                                  file.string()));
@@ -154,8 +155,8 @@ template <int D> void writeParticles(const fs::path& file, const Particles<D>& P
     verts->SetData(1, connectivity);
     poly->SetVerts(verts);
 
-    std::vector<unsigned char> kind(n, kWall);
-    std::fill_n(kind.begin(), P.nFluid, kFluid);
+    std::vector<unsigned char> kind(n);
+    for (std::size_t i = 0; i < n; ++i) kind[i] = P.kind[i] == Kind::fluid ? kFluid : kWall;
 
     vtkPointData* pd = poly->GetPointData();
     pd->AddArray(vectorArray<D>("velocity", P.vel));
@@ -296,6 +297,20 @@ private:
     vtkPolyData* poly_ = nullptr;
 };
 
+// The solver advances the fluid stored first: a file may list its particles in any order (ours are fluid first).
+template <int D> void storeFluidFirst(Particles<D>& P) {
+    std::vector<std::size_t> order(P.size());
+    std::iota(order.begin(), order.end(), std::size_t{0});
+    const auto walls = std::stable_partition(order.begin(), order.end(), [&](std::size_t i) { return P.kind[i] == Kind::fluid; });
+    P.nFluid = static_cast<std::size_t>(walls - order.begin());
+    if (std::is_sorted(order.begin(), order.end())) return;
+    P.forEachArray([&](auto& array) {
+        auto sorted = array;
+        for (std::size_t i = 0; i < order.size(); ++i) sorted[i] = array[order[i]];
+        array.swap(sorted);
+    });
+}
+
 template <int D> Particles<D> readParticles(const ParticleFile& file, std::size_t& nWall) {
     Particles<D> P;
     file.vectors<D>(file.points(), "position", P.pos);
@@ -316,18 +331,14 @@ template <int D> Particles<D> readParticles(const ParticleFile& file, std::size_
 
     std::vector<unsigned char> kind;
     file.integers("kind", kind);
-    P.nFluid = 0;
-    nWall = 0;
+    P.kind.resize(kind.size());
     for (std::size_t i = 0; i < kind.size(); ++i) {
         if (kind[i] != kFluid && kind[i] != kWall)
             file.fail(fmt::format("array 'kind' of particle {} is {}; expected 0 (fluid) or 1 (wall)", i, kind[i]));
-        if (kind[i] == kFluid && nWall > 0)
-            file.fail(fmt::format("fluid particle {} follows wall particles; fluid particles must come first", i));
-        if (kind[i] == kFluid)
-            ++P.nFluid;
-        else
-            ++nWall;
+        P.kind[i] = kind[i] == kFluid ? Kind::fluid : Kind::wall;
     }
+    storeFluidFirst(P);
+    nWall = P.size() - P.nFluid;
     return P;
 }
 
@@ -490,24 +501,34 @@ std::vector<std::pair<double, std::string>> listTimes(const fs::path& caseDir) {
 }
 
 void writeSeries(const fs::path& caseDir, const std::vector<std::string>& leaveOut) {
-    std::string text = "<?xml version=\"1.0\"?>\n"
-                       "<VTKFile type=\"Collection\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
-                       "  <Collection>\n";
-    // Time names are numbers, so nothing in them needs XML escaping.
+    std::vector<std::pair<double, std::string>> datasets;
     for (const auto& [value, name] : listTimes(caseDir))
         if (fs::is_regular_file(caseDir / name / "particles.vtp") &&
             std::find(leaveOut.begin(), leaveOut.end(), name) == leaveOut.end())
-            text += fmt::format("    <DataSet timestep=\"{}\" group=\"\" part=\"0\" file=\"{}/particles.vtp\"/>\n",
-                                value, name);
+            datasets.emplace_back(value, name + "/particles.vtp");
+    writeCollection(caseDir / "particles.pvd", datasets);
+}
+
+void writeCollection(const fs::path& file, const std::vector<std::pair<double, std::string>>& datasets) {
+    std::string text = "<?xml version=\"1.0\"?>\n"
+                       "<VTKFile type=\"Collection\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
+                       "  <Collection>\n";
+    // File names are time names and function names, so nothing in them needs XML escaping.
+    for (const auto& [time, name] : datasets)
+        text += fmt::format("    <DataSet timestep=\"{}\" group=\"\" part=\"0\" file=\"{}\"/>\n", time, name);
     text += "  </Collection>\n"
             "</VTKFile>\n";
-    writeFileAtomically(caseDir / "particles.pvd", text);
+    writeFileAtomically(file, text);
 }
 
 void writeFileAtomically(const fs::path& file, const std::string& text) {
     fs::path tmp = file;
     tmp += ".tmp";
     writeText(tmp, text);
+    moveIntoPlace(tmp, file);
+}
+
+void moveIntoPlace(const fs::path& tmp, const fs::path& file) {
     std::error_code ec, ignored;
     fs::rename(tmp, file, ec);
     if (ec) {

@@ -49,7 +49,12 @@ std::vector<std::pair<double, std::string>> listTimes(const std::filesystem::pat
 // series never lists a directory that is gone.
 void writeSeries(const std::filesystem::path& caseDir, const std::vector<std::string>& leaveOut = {});
 
+// A ParaView collection (.pvd) of the datasets given, as (time, file relative to the .pvd), written atomically.
+void writeCollection(const std::filesystem::path& file, const std::vector<std::pair<double, std::string>>& datasets);
+
 // Writes `text` to `file` atomically (temporary name, then rename).
 void writeFileAtomically(const std::filesystem::path& file, const std::string& text);
+// Renames the finished temporary file `tmp` onto `file` (atomic on one file system), or removes it and throws.
+void moveIntoPlace(const std::filesystem::path& tmp, const std::filesystem::path& file);
 
 } // namespace sluice

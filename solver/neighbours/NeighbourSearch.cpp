@@ -108,12 +108,13 @@ void NeighbourSearch<D>::forEachCandidate(const Vec<D>& x, const std::vector<Vec
 // Rows are written in one pass straight into the list: each block of particles owns a slot of the list, sized
 // from the previous build with some headroom. A block that outgrows its slot is counted to the end; the slots are
 // then laid out again from the exact counts and the pass repeated (after a reordering, or a strong compression).
-template <int D> void NeighbourSearch<D>::build(const std::vector<Vec<D>>& pos, std::size_t nFluid) {
+template <int D>
+void NeighbourSearch<D>::build(const std::vector<Vec<D>>& pos, const std::vector<Kind>& kind, std::size_t rows) {
     binParticles(pos);
-    const std::size_t blocks = (nFluid + blockSize - 1) / blockSize;
-    rowStart_.resize(nFluid);
-    fluidCount_.resize(nFluid);
-    wallCount_.resize(nFluid);
+    const std::size_t blocks = (rows + blockSize - 1) / blockSize;
+    rowStart_.resize(rows);
+    fluidCount_.resize(rows);
+    wallCount_.resize(rows);
     if (slotStart_.size() != blocks + 1) {
         slotStart_.assign(blocks + 1, 0);   // empty slots: the first pass only counts
         list_.clear();
@@ -125,13 +126,13 @@ template <int D> void NeighbourSearch<D>::build(const std::vector<Vec<D>>& pos, 
             for (std::size_t b = r.begin(); b != r.end(); ++b) {
                 std::size_t at = slotStart_[b];
                 const std::size_t slotEnd = slotStart_[b + 1];
-                for (std::size_t i = b * blockSize, end = std::min(nFluid, i + blockSize); i < end; ++i) {
+                for (std::size_t i = b * blockSize, end = std::min(rows, i + blockSize); i < end; ++i) {
                     rowStart_[i] = at;
                     walls.clear();
                     std::uint32_t nf = 0;
                     forEachCandidate(pos[i], pos, [&](std::uint32_t j) {
                         if (j == i) return;
-                        if (j >= nFluid) walls.push_back(j);
+                        if (kind[j] == Kind::wall) walls.push_back(j);
                         else if (at + nf++ < slotEnd) list_[at + nf - 1] = j;
                     });
                     fluidCount_[i] = nf;
@@ -147,7 +148,7 @@ template <int D> void NeighbourSearch<D>::build(const std::vector<Vec<D>>& pos, 
         // Lay the slots out from the exact counts, with 20 % headroom for the builds to come.
         for (std::size_t b = 0; b < blocks; ++b) {
             std::size_t pairs = 0;
-            for (std::size_t i = b * blockSize, end = std::min(nFluid, i + blockSize); i < end; ++i)
+            for (std::size_t i = b * blockSize, end = std::min(rows, i + blockSize); i < end; ++i)
                 pairs += fluidCount_[i] + wallCount_[i];
             slotStart_[b + 1] = slotStart_[b] + pairs + pairs / 5 + 16;
         }
@@ -157,12 +158,15 @@ template <int D> void NeighbourSearch<D>::build(const std::vector<Vec<D>>& pos, 
 
 template <int D> void NeighbourSearch<D>::sortByCell(Particles<D>& particles) {
     binParticles(particles.pos);
-    // Stable partition of the cell order into fluid first, then walls: the fluid/wall ranges stay intact.
-    const std::size_t n = particles.size(), nFluid = particles.nFluid;
+    // Stable partition of the cell order into fluid first, then walls, by kind.
+    const std::size_t n = particles.size();
+    const auto& kind = particles.kind;
+    const auto nFluid = static_cast<std::size_t>(std::count(kind.begin(), kind.end(), Kind::fluid));
     std::vector<std::uint32_t>& perm = permutation_;
     perm.resize(n);
     std::size_t f = 0, w = nFluid;
-    for (std::uint32_t j : order_) perm[j < nFluid ? f++ : w++] = j;
+    for (std::uint32_t j : order_) perm[kind[j] == Kind::fluid ? f++ : w++] = j;
+    particles.nFluid = nFluid;
     particles.forEachArray([&](auto& array) {
         // One scratch array per element type, passed along by swapping: no allocation once warm.
         auto& sorted = std::get<std::decay_t<decltype(array)>>(reorderScratch_);
@@ -185,7 +189,8 @@ template <int D> std::size_t NeighbourSearch<D>::memoryBytes() const {
            (order_.capacity() + permutation_.capacity() + fluidCount_.capacity() + wallCount_.capacity()) * 4 +
            (rowStart_.capacity() + slotStart_.capacity()) * 8 + cellOfParticle_.capacity() * 4 +
            std::get<0>(reorderScratch_).capacity() * sizeof(Vec<D>) + std::get<1>(reorderScratch_).capacity() * 8 +
-           std::get<2>(reorderScratch_).capacity() * 8 + std::get<3>(reorderScratch_).capacity() * 4;
+           std::get<2>(reorderScratch_).capacity() * 8 + std::get<3>(reorderScratch_).capacity() * 4 +
+           std::get<4>(reorderScratch_).capacity();
 }
 
 template class NeighbourSearch<2>;

@@ -1,7 +1,9 @@
 #pragma once
-// Cell-linked list with neighbour lists in rows. Each fluid particle i owns the row [rowBegin(i), rowEnd(i)) of
-// the list; its fluid neighbours come first, [rowBegin(i), wallBegin(i)), then its wall neighbours,
-// [wallBegin(i), rowEnd(i)). Rows need not be contiguous: the list keeps headroom between blocks of rows. Periodic axes use the minimum image. `sortByCell` reorders all particle
+// Cell-linked list with neighbour lists in rows. Each advanced fluid particle i, [0, nFluid), owns the row
+// [rowBegin(i), rowEnd(i)) of the list; its fluid neighbours come first, [rowBegin(i), wallBegin(i)), then its
+// wall neighbours, [wallBegin(i), rowEnd(i)). A neighbour's kind decides its part, not its index: a fluid
+// particle stored past nFluid (a ghost, an inlet's) is a fluid neighbour. Rows need not be contiguous: the list
+// keeps headroom between blocks of rows. Periodic axes use the minimum image. `sortByCell` reorders all particle
 // arrays so that particles of one cell are neighbours in memory, which keeps the pair loops in cache.
 #include "core/Particles.hpp"
 
@@ -48,9 +50,10 @@ template <int D> class NeighbourSearch {
 public:
     NeighbourSearch(const Box<D>& box, double cutoff);
 
-    // Builds the neighbour lists of the fluid particles from the positions given.
-    void build(const std::vector<Vec<D>>& pos, std::size_t nFluid);
-    // Reorders the particles by cell (fluid and walls each within their own range); invalidates the lists.
+    // Builds the rows of particles [0, rows) from the positions and kinds given.
+    void build(const std::vector<Vec<D>>& pos, const std::vector<Kind>& kind, std::size_t rows);
+    void build(const Particles<D>& P) { build(P.pos, P.kind, P.nFluid); }
+    // Reorders the particles by cell, fluid first (by kind), and counts the fluid into nFluid; invalidates the lists.
     void sortByCell(Particles<D>& particles);
 
     std::size_t rowBegin(std::size_t i) const { return rowStart_[i]; }
@@ -93,7 +96,8 @@ private:
     std::vector<std::size_t> slotStart_;        // block b writes its rows into list_[slotStart_[b], slotStart_[b+1])
     std::vector<std::uint32_t> permutation_;
     tbb::enumerable_thread_specific<std::vector<std::uint32_t>> wallScratch_;
-    std::tuple<std::vector<Vec<D>>, std::vector<double>, std::vector<std::int64_t>, std::vector<std::int32_t>>
+    std::tuple<std::vector<Vec<D>>, std::vector<double>, std::vector<std::int64_t>, std::vector<std::int32_t>,
+               std::vector<Kind>>
         reorderScratch_;
 };
 

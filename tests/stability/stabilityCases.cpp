@@ -80,13 +80,13 @@ struct ClosestPair {
 // The closest fluid-fluid or fluid-wall pair, in units of dx, and where it is.
 ClosestPair closestPair(const Particles<2>& P, const Box<2>& grid, double dx) {
     NeighbourSearch<2> search(grid, 2.0 * dx);
-    search.build(P.pos, P.nFluid);
+    search.build(P);
     ClosestPair closest;
     for (std::size_t i = 0; i < P.nFluid; ++i)
         for (std::size_t k = search.rowBegin(i); k < search.rowEnd(i); ++k) {
             const std::uint32_t j = search.neighbours()[k];
             const double r = grid.separation(P.pos[i], P.pos[j]).norm() / dx;
-            if (r < closest.distance) closest = {r, P.pos[i], j >= P.nFluid};
+            if (r < closest.distance) closest = {r, P.pos[i], P.kind[j] == Kind::wall};
         }
     return closest;
 }

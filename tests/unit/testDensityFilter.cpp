@@ -63,8 +63,7 @@ std::map<std::int64_t, double> corrected(const CaseSetup& setup, const Particles
 // A lattice of n x n fluid particles of spacing dx filling the unit square, mass rho0 dx^2, density rho.
 Particles<2> lattice(int nx, int ny, double dx, double rho) {
     Particles<2> P;
-    P.resize(static_cast<std::size_t>(nx * ny));
-    P.nFluid = P.size();
+    P.layOut(static_cast<std::size_t>(nx * ny), 0);
     for (int j = 0; j < ny; ++j)
         for (int i = 0; i < nx; ++i) {
             const std::size_t k = static_cast<std::size_t>(j * nx + i);
@@ -160,8 +159,7 @@ Particles<2> handMadeCluster(double dx) {
         {0.20, 0.12, 5.00, 1300.0}, {0.28, 0.12, 5.00, 1300.0},
     };
     Particles<2> P;
-    P.resize(rows.size());
-    P.nFluid = 8;
+    P.layOut(8, rows.size() - 8);
     for (std::size_t k = 0; k < rows.size(); ++k) {
         P.pos[k] = Vec<2>(rows[k].x, rows[k].y);
         P.mass[k] = rows[k].massFactor * rho0 * dx * dx;
@@ -310,8 +308,7 @@ TEST(FreeSurfaceReinitialisation, FreeSurfaceHoldsNoTension) {
     const double dx = 0.05, rhoStar = 0.999 * rho0, rhoWall = 1.03 * rho0;
     const int nx = 20, ny = 10, layers = 3;
     Particles<2> P;
-    P.resize(static_cast<std::size_t>(nx * (ny + layers)));
-    P.nFluid = static_cast<std::size_t>(nx * ny);
+    P.layOut(static_cast<std::size_t>(nx * ny), static_cast<std::size_t>(nx * layers));
     std::size_t k = 0;
     for (int pass = 0; pass < 2; ++pass)
         for (int j = (pass == 0 ? 0 : -layers); j < (pass == 0 ? ny : 0); ++j)

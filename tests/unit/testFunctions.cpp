@@ -73,6 +73,7 @@ Particles<2> hydrostaticTank(double L, double H, const EquationOfState& eos) {
             P.rho[w] = rho0;
             P.mass[w] = rho0 * dx * dx;
             P.material[w] = bottom ? 0 : left ? 1 : 2;
+            P.kind[w] = Kind::wall;
             P.id[w] = static_cast<std::int64_t>(w);
         }
     return P;
@@ -172,7 +173,7 @@ TEST_F(Functions, ForcesAreTheReactionToTheMomentumEquationsWallTerms) {
     const Kernel kernel = caseKernel(setup_, 2);
     const Box<2> box = boxAround(P, kernel.support());
     NeighbourSearch<2> ns(box, kernel.support());
-    ns.build(P.pos, P.nFluid);
+    ns.build(P);
     std::vector<double> volume(P.size());
     for (std::size_t j = 0; j < P.size(); ++j) volume[j] = P.mass[j] / P.rho[j];
     const std::vector<Vec<2>> prior(P.nFluid, Vec<2>(0, -g));

@@ -1,7 +1,8 @@
-// The cell-linked list against brute force: every fluid particle's row must hold exactly its fluid neighbours,
-// then exactly its wall neighbours, within the cutoff under the minimum image, in 2-D and 3-D, with and without
-// periodic axes, and with particles outside the box (clamped into the border cells). Reordering by cell must be
-// a permutation that moves every array together and keeps fluid before walls.
+// The cell-linked list against brute force: every advanced fluid particle's row must hold exactly its fluid
+// neighbours, then exactly its wall neighbours, within the cutoff under the minimum image, in 2-D and 3-D, with
+// and without periodic axes, and with particles outside the box (clamped into the border cells). A neighbour is a
+// wall by its kind, not its index: past the advanced fluid, walls and fluid (ghosts) are mixed. Reordering by
+// cell must be a permutation that moves every array together and puts the fluid, by kind, first.
 #include "neighbours/NeighbourSearch.hpp"
 
 #include <gtest/gtest.h>
@@ -44,22 +45,34 @@ template <int D> std::vector<Vec<D>> randomPositions(const Layout<D>& L, unsigne
     return pos;
 }
 
+// The advanced fluid first; past it one particle in five is fluid that the solver does not advance (a ghost),
+// stored among the walls.
+template <int D> std::vector<Kind> randomKinds(const Layout<D>& L, unsigned seed) {
+    std::mt19937 rng(seed + 50);
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    std::vector<Kind> kind(L.nFluid + L.nWall, Kind::fluid);
+    for (std::size_t j = L.nFluid; j < kind.size(); ++j) kind[j] = u(rng) < 0.2 ? Kind::fluid : Kind::wall;
+    return kind;
+}
+
 // The neighbours of fluid particle i by brute force: {fluid neighbours, wall neighbours}, sorted. The test is the
 // search's own (squared distance < cutoff^2): a random pair at exactly the cutoff has probability zero.
 template <int D>
 std::pair<std::vector<std::uint32_t>, std::vector<std::uint32_t>>
-bruteForce(const Box<D>& box, double cutoff, const std::vector<Vec<D>>& pos, std::size_t nFluid, std::size_t i) {
+bruteForce(const Box<D>& box, double cutoff, const std::vector<Vec<D>>& pos, const std::vector<Kind>& kind,
+           std::size_t i) {
     std::vector<std::uint32_t> fluid, wall;
     for (std::size_t j = 0; j < pos.size(); ++j) {
         if (j == i) continue;
         if (box.separation(pos[i], pos[j]).squaredNorm() < cutoff * cutoff)
-            (j < nFluid ? fluid : wall).push_back(static_cast<std::uint32_t>(j));
+            (kind[j] == Kind::fluid ? fluid : wall).push_back(static_cast<std::uint32_t>(j));
     }
     return {fluid, wall};
 }
 
 template <int D>
-void expectMatchesBruteForce(const NeighbourSearch<D>& search, const std::vector<Vec<D>>& pos, std::size_t nFluid) {
+void expectMatchesBruteForce(const NeighbourSearch<D>& search, const std::vector<Vec<D>>& pos,
+                             const std::vector<Kind>& kind, std::size_t nFluid) {
     const Box<D>& box = search.box();
     std::size_t pairs = 0, wallPairs = 0, failures = 0;
     for (std::size_t i = 0; i < nFluid; ++i) {
@@ -70,7 +83,7 @@ void expectMatchesBruteForce(const NeighbourSearch<D>& search, const std::vector
         std::vector<std::uint32_t> wall(list + search.wallBegin(i), list + search.rowEnd(i));
         std::sort(fluid.begin(), fluid.end());
         std::sort(wall.begin(), wall.end());
-        const auto [bfFluid, bfWall] = bruteForce(box, search.cutoff(), pos, nFluid, i);
+        const auto [bfFluid, bfWall] = bruteForce(box, search.cutoff(), pos, kind, i);
         // Equality of sorted lists also rules out duplicates and self in the rows.
         if ((fluid != bfFluid || wall != bfWall) && ++failures <= 5) {   // the first few are enough to read
             ADD_FAILURE() << "particle " << i << " at " << pos[i].transpose() << ": " << fluid.size() << " fluid / "
@@ -89,9 +102,10 @@ void expectMatchesBruteForce(const NeighbourSearch<D>& search, const std::vector
 
 template <int D> void checkLayout(const Layout<D>& L, unsigned seed) {
     const auto pos = randomPositions(L, seed);
+    const auto kind = randomKinds(L, seed);
     NeighbourSearch<D> search(L.box, L.cutoff);
-    search.build(pos, L.nFluid);
-    expectMatchesBruteForce(search, pos, L.nFluid);
+    search.build(pos, kind, L.nFluid);
+    expectMatchesBruteForce(search, pos, kind, L.nFluid);
 }
 
 // Box lengths that are not multiples of the cutoff, so that cells are wider than the nominal cell size.
@@ -192,9 +206,10 @@ TEST(NeighbourSearch, FindsParticlesSlightlyOutsideAPeriodicAxis) {
         const int k = periodic[0] ? 0 : 1;
         for (std::size_t i = 0; i < pos.size(); i += 10)
             pos[i][k] = u(rng) < 0.5 ? L.box.lo[k] - 0.25 * L.cutoff * u(rng) : L.box.hi[k] + 0.25 * L.cutoff * u(rng);
+        const auto kind = randomKinds(L, 19u);
         NeighbourSearch<2> search(L.box, L.cutoff);
-        search.build(pos, L.nFluid);
-        expectMatchesBruteForce(search, pos, L.nFluid);
+        search.build(pos, kind, L.nFluid);
+        expectMatchesBruteForce(search, pos, kind, L.nFluid);
     }
 }
 
@@ -214,8 +229,7 @@ namespace {
 // reordering shows up as a mismatch.
 template <int D> Particles<D> labelledParticles(const Layout<D>& L, unsigned seed) {
     Particles<D> P;
-    P.resize(L.nFluid + L.nWall);
-    P.nFluid = L.nFluid;
+    P.layOut(L.nFluid, L.nWall);
     P.pos = randomPositions(L, seed);
     std::mt19937 rng(seed + 100);
     std::uniform_real_distribution<double> u(-1.0, 1.0);
@@ -235,13 +249,16 @@ template <int D> Particles<D> labelledParticles(const Layout<D>& L, unsigned see
 }
 
 template <int D> void checkSortByCell(const Layout<D>& L, unsigned seed) {
-    const Particles<D> before = labelledParticles(L, seed);
+    Particles<D> before = labelledParticles(L, seed);
+    // Every tenth wall particle becomes fluid (as one at an inlet would): the sort moves it into the fluid range.
+    std::size_t turned = 0;
+    for (std::size_t j = before.nFluid; j < before.size(); j += 10) before.kind[j] = Kind::fluid, ++turned;
     Particles<D> P = before;
     NeighbourSearch<D> search(L.box, L.cutoff);
     search.sortByCell(P);
 
     ASSERT_EQ(P.size(), before.size());
-    ASSERT_EQ(P.nFluid, before.nFluid);
+    ASSERT_EQ(P.nFluid, before.nFluid + turned);
     for (auto* sizes : {&P.vel, &P.acc}) ASSERT_EQ(sizes->size(), before.size());
     for (auto* sizes : {&P.rho, &P.p, &P.mass, &P.drho}) ASSERT_EQ(sizes->size(), before.size());
     ASSERT_EQ(P.id.size(), before.size());
@@ -256,8 +273,9 @@ template <int D> void checkSortByCell(const Layout<D>& L, unsigned seed) {
         const std::size_t j = it->second;
         ASSERT_FALSE(seen[j]) << "id " << P.id[i] << " appears twice";
         seen[j] = true;
-        // Fluid stays in [0, nFluid), walls after it.
-        EXPECT_EQ(i < P.nFluid, j < before.nFluid) << "particle id " << P.id[i] << " crossed the fluid/wall split";
+        // The fluid, by kind, in [0, nFluid), walls after it.
+        EXPECT_EQ(P.kind[i], before.kind[j]);
+        EXPECT_EQ(i < P.nFluid, before.kind[j] == Kind::fluid) << "particle id " << P.id[i] << " is out of its range";
         // Every array moved together (exact: values are copied, not computed).
         EXPECT_EQ(P.pos[i], before.pos[j]);
         EXPECT_EQ(P.vel[i], before.vel[j]);
@@ -275,8 +293,8 @@ template <int D> void checkSortByCell(const Layout<D>& L, unsigned seed) {
     for (std::size_t i = 0; i < P.size(); ++i) moved += P.id[i] != before.id[i];
     EXPECT_GT(moved, P.size() / 2);
     // ... and the lists built after it still match brute force.
-    search.build(P.pos, P.nFluid);
-    expectMatchesBruteForce(search, P.pos, P.nFluid);
+    search.build(P);
+    expectMatchesBruteForce(search, P.pos, P.kind, P.nFluid);
 }
 
 } // namespace
@@ -311,9 +329,11 @@ TEST(NeighbourSearch, RebuildAfterMovingParticles) {
     Layout<2> L = layout2({true, false});
     NeighbourSearch<2> search(L.box, L.cutoff);
     const auto first = randomPositions(L, 31u);
-    search.build(first, L.nFluid);
+    search.build(first, randomKinds(L, 31u), L.nFluid);
     auto second = randomPositions(L, 32u);
+    auto kind = randomKinds(L, 32u);
     second.resize(first.size() - 50);   // fewer walls this time
-    search.build(second, L.nFluid);
-    expectMatchesBruteForce(search, second, L.nFluid);
+    kind.resize(second.size());
+    search.build(second, kind, L.nFluid);
+    expectMatchesBruteForce(search, second, kind, L.nFluid);
 }

@@ -32,8 +32,7 @@ CaseSetup makeSetup(double distance, double restitution) {
 // Two fluid particles at x = 0.5 -+ r/2 (y = 0.5), with the given velocities.
 Particles<2> pair(double r, const Vec<2>& v0, const Vec<2>& v1) {
     Particles<2> P;
-    P.resize(2);
-    P.nFluid = 2;
+    P.layOut(2, 0);
     P.pos[0] = Vec<2>(0.5 - 0.5 * r, 0.5);
     P.pos[1] = Vec<2>(0.5 + 0.5 * r, 0.5);
     P.vel[0] = v0;

@@ -44,8 +44,7 @@ template <class Scheme> void expectMomentumConserved(const Scheme& scheme) {
     std::uniform_real_distribution<double> u(0.0, 1.0);
     const double dx = 0.05;
     Particles<D> P;
-    P.resize(400);
-    P.nFluid = P.size();
+    P.layOut(400, 0);
     for (std::size_t i = 0; i < P.size(); ++i) {
         P.pos[i] = Vec<D>(u(rng), u(rng));
         P.vel[i] = Vec<D>(u(rng) - 0.5, u(rng) - 0.5);
@@ -59,7 +58,7 @@ template <class Scheme> void expectMomentumConserved(const Scheme& scheme) {
     box.lo = Vec<D>(0, 0);
     box.hi = Vec<D>(1, 1);
     NeighbourSearch<D> search(box, W.support());
-    search.build(P.pos, P.nFluid);
+    search.build(P);
     const std::vector<Vec<D>> accPrior(P.size(), Vec<D>::Zero());
     std::vector<double> volume(P.size());
     for (std::size_t i = 0; i < P.size(); ++i) volume[i] = P.mass[i] / P.rho[i];
@@ -90,8 +89,7 @@ TEST(PairTerms, ContinuityKeepsHydrostaticWaterAtRest) {
     const EquationOfState eos(EosType::linear, rho0, 20);
     Particles<D> P;
     const int nx = 20, ny = 20;
-    P.resize(nx * ny);
-    P.nFluid = P.size();
+    P.layOut(nx * ny, 0);
     for (int j = 0; j < ny; ++j)
         for (int i = 0; i < nx; ++i) {
             const std::size_t k = static_cast<std::size_t>(j * nx + i);
@@ -106,7 +104,7 @@ TEST(PairTerms, ContinuityKeepsHydrostaticWaterAtRest) {
     box.hi = Vec<D>(nx * dx, 1);
     box.periodic = {true, false};
     NeighbourSearch<D> search(box, W.support());
-    search.build(P.pos, P.nFluid);
+    search.build(P);
     const std::vector<Vec<D>> accPrior(P.size(), Vec<D>(0, -g));
     std::vector<double> volume(P.size());
     for (std::size_t i = 0; i < P.size(); ++i) volume[i] = P.mass[i] / P.rho[i];
@@ -133,8 +131,7 @@ TEST(PairTerms, SlidingAlongAFreeSlipWallMeetsNoFriction) {
     const EquationOfState eos(EosType::linear, rho0, 20);
     const int nx = 21, layers = 3;
     Particles<D> P;
-    P.resize(1 + nx * layers);
-    P.nFluid = 1;
+    P.layOut(1, nx * layers);
     P.pos[0] = Vec<D>(10.5 * dx, 0.5 * dx);
     P.rho[0] = 1.001 * rho0;
     P.p[0] = eos.pressure(P.rho[0]);
@@ -152,7 +149,7 @@ TEST(PairTerms, SlidingAlongAFreeSlipWallMeetsNoFriction) {
     box.lo = Vec<D>(0, -layers * dx);
     box.hi = Vec<D>(nx * dx, 1);
     NeighbourSearch<D> search(box, W.support());
-    search.build(P.pos, P.nFluid);
+    search.build(P);
     const std::vector<Vec<D>> accPrior(P.size(), Vec<D>::Zero());
     std::vector<double> volume(P.size());
     for (std::size_t i = 0; i < P.size(); ++i) volume[i] = P.mass[i] / P.rho[i];

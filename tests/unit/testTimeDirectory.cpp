@@ -58,8 +58,7 @@ template <int D> TimeState<D> randomState(std::size_t n, std::size_t nFluid, boo
     TimeState<D> s;
     s.info = {randomDouble(rng), static_cast<long>(rng() >> 2), randomDouble(rng)};
     Particles<D>& P = s.particles;
-    P.resize(n);
-    P.nFluid = nFluid;
+    P.layOut(nFluid, n - nFluid);
     for (std::size_t i = 0; i < n; ++i) {
         P.pos[i] = randomVec<D>(rng);
         P.vel[i] = randomVec<D>(rng);
@@ -366,14 +365,27 @@ TEST_F(TimeDirectoryTest, NFluidInconsistentWithKindThrows) {
     expectReadFails<2>(caseDir / "1", (caseDir / "1" / "particles.vtp").string());
 }
 
-TEST_F(TimeDirectoryTest, FluidAfterWallThrows) {
-    writeTimeDirectory(caseDir, "1", randomState<2>(5, 3, false));
+// A particle's kind, not its place in the file, makes it fluid: a file may list fluid after walls, and the
+// reader stores the fluid first, every array moving with its particle.
+TEST_F(TimeDirectoryTest, FluidAfterWallIsStoredFirst) {
+    const TimeState<2> written = randomState<2>(5, 3, false);
+    writeTimeDirectory(caseDir, "1", written);
     rewriteVtp(caseDir / "1" / "particles.vtp", [](vtkPolyData* poly) {
         auto* kind = vtkUnsignedCharArray::SafeDownCast(poly->GetPointData()->GetArray("kind"));
         kind->SetValue(0, 1);   // still three fluid particles, but one after a wall
         kind->SetValue(3, 0);
     });
-    expectReadFails<2>(caseDir / "1", (caseDir / "1" / "particles.vtp").string());
+    const auto read = readTimeDirectory<2>(caseDir / "1");
+    const auto& P = read.particles;
+    ASSERT_EQ(P.nFluid, 3u);
+    const std::vector<std::size_t> from = {1, 2, 3, 0, 4};   // the written particle each stored one is
+    for (std::size_t i = 0; i < P.size(); ++i) {
+        EXPECT_EQ(P.kind[i], i < 3 ? Kind::fluid : Kind::wall);
+        EXPECT_EQ(P.id[i], written.particles.id[from[i]]);
+        EXPECT_EQ(P.pos[i], written.particles.pos[from[i]]);
+        EXPECT_EQ(P.rho[i], written.particles.rho[from[i]]);
+        EXPECT_EQ(P.material[i], written.particles.material[from[i]]);
+    }
 }
 
 TEST_F(TimeDirectoryTest, MissingArrayThrowsNamingIt) {

@@ -56,7 +56,7 @@ Particles<2> flowOverBed(const std::function<Vec<2>(double)>& v) {
         }
     P.nFluid = P.size();
     for (int row = 0; row < 3; ++row)
-        for (int col = 0; col < 80; ++col) P.material[add((col + 0.5) * dx, -(row + 0.5) * dx)] = 0;
+        for (int col = 0; col < 80; ++col) P.kind[add((col + 0.5) * dx, -(row + 0.5) * dx)] = Kind::wall;
     return P;
 }
 

@@ -444,8 +444,7 @@ template <int D> GeneratedCase<D> generateParticles(const fs::path& caseDir) {
     out.dx = dx;
     out.regions = std::move(reports);
     auto& P = out.particles;
-    P.resize(seeds.size());
-    P.nFluid = nFluid;
+    P.layOut(nFluid, seeds.size() - nFluid);
     const auto eos = physics.equationsOfState();
     for (std::size_t i = 0; i < seeds.size(); ++i) {
         P.pos[i] = seeds[i].pos;
@@ -469,7 +468,7 @@ template <int D> GeneratedCase<D> generateParticles(const fs::path& caseDir) {
         box.hi.array() += dx;
         // Cells of a quarter spacing would cost memory for nothing: search at 2 dx, test the distance.
         NeighbourSearch<D> search(box, 2.0 * dx);
-        search.build(P.pos, P.nFluid);
+        search.build(P);
         for (std::size_t i = 0; i < P.nFluid; ++i)
             for (std::size_t k = search.rowBegin(i); k < search.rowEnd(i); ++k)
                 if ((P.pos[i] - P.pos[search.neighbours()[k]]).norm() < 0.5 * dx)
