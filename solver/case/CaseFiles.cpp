@@ -59,58 +59,47 @@ PhysicalProperties PhysicalProperties::read(const fs::path& caseDir) {
     return parse(Dict::read(caseDir / "constant/physicalProperties", "constant/physicalProperties"));
 }
 
-PhysicalProperties PhysicalProperties::parse(const Dict& d) {
-    d.allowOnly({"dimension", "gravity", "fluids", "walls", "periodic", "domain", "effects"});
-    PhysicalProperties pp;
-    pp.dimension = d.get<int>("dimension");
-    if (pp.dimension != 2 && pp.dimension != 3) d.fail("dimension", fmt::format("must be 2 or 3, got {}", pp.dimension));
+namespace {
+
+PhysicalProperties::Fluid parseFluid(const Dict& fluid, const std::string& name) {
+    fluid.allowOnly({"rho0", "nu", "eos", "Umax"});
+    PhysicalProperties::Fluid f;
+    f.name = name;
+    f.rho0 = fluid.positive("rho0");
+    f.nu = fluid.getOr<double>("nu", 0.0);
+    if (f.nu < 0) fluid.fail("nu", fmt::format("must not be negative, got {}", f.nu));
+    if (fluid.has("Umax")) f.Umax = fluid.positive("Umax");
+    const Dict eos = fluid.sub("eos");
+    eos.allowOnly({"type", "c0", "pBackground"});
+    f.pBackground = eos.getOr<double>("pBackground", 0.0);
+    if (f.pBackground < 0) eos.fail("pBackground", fmt::format("must not be negative, got {}", f.pBackground));
+    f.eos = eos.choice("type", {"linear", "tait"}) == "linear" ? EosType::linear : EosType::tait;
+    if (eos.has("c0")) f.c0 = eos.positive("c0");
+    if (!f.c0 && !f.Umax) eos.failHere("give 'c0', or 'Umax' in the fluid so that c0 = 10 Umax");
+    return f;
+}
+
+PhysicalProperties::Wall parseWall(const Dict& w, const std::string& name, const PhysicalProperties& pp) {
+    w.allowOnly({"noSlip", "velocity", "friction"});
+    PhysicalProperties::Wall wall{name, w.getOr<bool>("noSlip", true)};
+    if (w.has("velocity")) {
+        const auto v = w.numbers("velocity", static_cast<std::size_t>(pp.dimension));
+        std::copy(v.begin(), v.end(), wall.velocity.begin());
+    }
+    wall.logLawFriction = w.choiceOr("friction", {"none", "logLaw"}, "none") == "logLaw";
+    if (wall.logLawFriction) {   // the wall function gives the wall's whole shear stress: the wall slips
+        if (w.has("noSlip") && wall.noSlip)
+            w.fail("noSlip", "a wall with 'friction: logLaw' slips: the log law gives its shear stress");
+        for (const auto& f : pp.fluids)
+            if (f.nu <= 0) w.fail("friction", fmt::format("logLaw needs the fluids' viscosity 'nu' > 0 ('{}')", f.name));
+        wall.noSlip = false;
+    }
+    return wall;
+}
+
+// The domain (its box) and the periodic axes, which need it.
+void parseDomain(const Dict& d, PhysicalProperties& pp) {
     const auto n = static_cast<std::size_t>(pp.dimension);
-    if (d.has("gravity")) {
-        const auto g = d.numbers("gravity", n);
-        std::copy(g.begin(), g.end(), pp.gravity.begin());
-    }
-
-    const Dict fluids = d.sub("fluids");
-    if (fluids.keys().empty()) fluids.failHere("give at least one fluid, as 'water: { rho0: 1000, eos: { ... } }'");
-    for (const auto& name : fluids.keys()) {
-        const Dict fluid = fluids.sub(name);
-        fluid.allowOnly({"rho0", "nu", "eos", "Umax"});
-        Fluid f;
-        f.name = name;
-        f.rho0 = fluid.positive("rho0");
-        f.nu = fluid.getOr<double>("nu", 0.0);
-        if (f.nu < 0) fluid.fail("nu", fmt::format("must not be negative, got {}", f.nu));
-        if (fluid.has("Umax")) f.Umax = fluid.positive("Umax");
-        const Dict eos = fluid.sub("eos");
-        eos.allowOnly({"type", "c0", "pBackground"});
-        f.pBackground = eos.getOr<double>("pBackground", 0.0);
-        if (f.pBackground < 0) eos.fail("pBackground", fmt::format("must not be negative, got {}", f.pBackground));
-        f.eos = eos.choice("type", {"linear", "tait"}) == "linear" ? EosType::linear : EosType::tait;
-        if (eos.has("c0")) f.c0 = eos.positive("c0");
-        if (!f.c0 && !f.Umax) eos.failHere("give 'c0', or 'Umax' in the fluid so that c0 = 10 Umax");
-        pp.fluids.push_back(f);
-    }
-
-    const Dict walls = d.subOrEmpty("walls");
-    for (const auto& name : walls.keys()) {
-        const Dict w = walls.sub(name);
-        w.allowOnly({"noSlip", "velocity", "friction"});
-        PhysicalProperties::Wall wall{name, w.getOr<bool>("noSlip", true)};
-        if (w.has("velocity")) {
-            const auto v = w.numbers("velocity", n);
-            std::copy(v.begin(), v.end(), wall.velocity.begin());
-        }
-        wall.logLawFriction = w.choiceOr("friction", {"none", "logLaw"}, "none") == "logLaw";
-        if (wall.logLawFriction) {   // the wall function gives the wall's whole shear stress: the wall slips
-            if (w.has("noSlip") && wall.noSlip)
-                w.fail("noSlip", "a wall with 'friction: logLaw' slips: the log law gives its shear stress");
-            for (const auto& f : pp.fluids)
-                if (f.nu <= 0) w.fail("friction", fmt::format("logLaw needs the fluids' viscosity 'nu' > 0 ('{}')", f.name));
-            wall.noSlip = false;
-        }
-        pp.walls.push_back(wall);
-    }
-
     if (d.has("domain")) {
         const Dict dom = d.sub("domain");
         dom.allowOnly({"min", "max"});
@@ -125,8 +114,7 @@ PhysicalProperties PhysicalProperties::parse(const Dict& d) {
         pp.domainMax = b;
     }
     if (d.has("periodic")) {
-        const auto axes = d.names("periodic");
-        for (const auto& axis : axes) {
+        for (const auto& axis : d.names("periodic")) {
             const auto k = axis == "x" ? 0u : axis == "y" ? 1u : axis == "z" ? 2u : 3u;
             if (k >= n) d.fail("periodic", fmt::format("unknown axis '{}'; valid axes: {}", axis,
                                                        n == 2 ? "x, y" : "x, y, z"));
@@ -134,6 +122,26 @@ PhysicalProperties PhysicalProperties::parse(const Dict& d) {
         }
         if (!pp.domainMin) d.fail("periodic", "periodic axes need 'domain: { min: [...], max: [...] }'");
     }
+}
+
+} // namespace
+
+PhysicalProperties PhysicalProperties::parse(const Dict& d) {
+    d.allowOnly({"dimension", "gravity", "fluids", "walls", "periodic", "domain", "effects"});
+    PhysicalProperties pp;
+    pp.dimension = d.get<int>("dimension");
+    if (pp.dimension != 2 && pp.dimension != 3) d.fail("dimension", fmt::format("must be 2 or 3, got {}", pp.dimension));
+    if (d.has("gravity")) {
+        const auto g = d.numbers("gravity", static_cast<std::size_t>(pp.dimension));
+        std::copy(g.begin(), g.end(), pp.gravity.begin());
+    }
+    const Dict fluids = d.sub("fluids");
+    if (fluids.keys().empty()) fluids.failHere("give at least one fluid, as 'water: { rho0: 1000, eos: { ... } }'");
+    for (const auto& name : fluids.keys()) pp.fluids.push_back(parseFluid(fluids.sub(name), name));
+    const Dict walls = d.subOrEmpty("walls");
+    for (const auto& name : walls.keys()) pp.walls.push_back(parseWall(walls.sub(name), name, pp));
+    parseDomain(d, pp);
+
     // The entries of `effects` are read by their effects (CaseSetup::parse); here only their names are checked.
     const Dict effects = d.subOrEmpty("effects");
     const auto valid = effectKeys(EffectHome::physicalProperties);

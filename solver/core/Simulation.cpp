@@ -266,20 +266,27 @@ template <int D> void Simulation<D>::advance(double tStop) {
 template <int D> void Simulation<D>::acousticStep(double dt) {
     bool periodic = false;
     for (int k = 0; k < D; ++k) periodic = periodic || grid_.periodic[k];
-    if (setup_.schemes.geometry == GeometryMode::frozen) acousticStep(dt, CachedGeometry<D>{pairCache_.data()});
-    else if (periodic) acousticStep(dt, LiveGeometry<D, true>{particles_.pos.data(), &grid_, &kernel_});
-    else acousticStep(dt, LiveGeometry<D, false>{particles_.pos.data(), &grid_, &kernel_});
+    auto withGeometry = [&](const auto& fluids) {
+        if (setup_.schemes.geometry == GeometryMode::frozen) acousticStep(dt, CachedGeometry<D>{pairCache_.data()}, fluids);
+        else if (periodic) acousticStep(dt, LiveGeometry<D, true>{particles_.pos.data(), &grid_, &kernel_}, fluids);
+        else acousticStep(dt, LiveGeometry<D, false>{particles_.pos.data(), &grid_, &kernel_}, fluids);
+    };
+    if (eos_.size() == 1) withGeometry(OneFluid{eos_.data()});
+    else withGeometry(fluidStates());
 }
 
-template <int D> template <class Geometry> void Simulation<D>::acousticStep(double dt, const Geometry& geometry) {
+template <int D>
+template <class Geometry, class Fluids>
+void Simulation<D>::acousticStep(double dt, const Geometry& geometry, const Fluids& fluids) {
     auto& P = particles_;
     const std::size_t n = P.nFluid;
-    const PairInputs<D> in{P, volume_.data(), accPrior_.data(), neighbours_, fluidStates(), wallModel(),
-                           setup_.schemes.divergenceCorrection ? correction_.data() : nullptr, gravity_};
+    const WallModel<D, Fluids> walls{&P, fluids, accPrior_.data(), setup_.hasWalls ? wallNormal_.data() : nullptr};
+    const PairInputs<D, Fluids> in{P, volume_.data(), accPrior_.data(), neighbours_, fluids, walls,
+                                   setup_.schemes.divergenceCorrection ? correction_.data() : nullptr, gravity_};
 
     forEach(n, [&](std::size_t i) {
         P.rho[i] += 0.5 * dt * P.drho[i];
-        P.p[i] = eosOf(i).pressure(P.rho[i]);
+        P.p[i] = fluids.of(i).pressure(P.rho[i]);
         volume_[i] = P.mass[i] / P.rho[i];
         P.pos[i] += 0.5 * dt * P.vel[i];
     });
@@ -298,7 +305,7 @@ template <int D> template <class Geometry> void Simulation<D>::acousticStep(doub
 
     watch([&](std::size_t i) {
         P.rho[i] += 0.5 * dt * P.drho[i];
-        P.p[i] = eosOf(i).pressure(P.rho[i]);     // written and probed with the density it belongs to
+        P.p[i] = fluids.of(i).pressure(P.rho[i]);     // written and probed with the density it belongs to
         volume_[i] = P.mass[i] / P.rho[i];
     });
     ++stats_.acousticSteps;

@@ -84,7 +84,8 @@ private:
     void acousticStep(double dt);
     // Applies `update(i)` to every fluid particle and gathers the step statistics in the same pass.
     template <class Update> void watch(const Update& update);
-    template <class Geometry> void acousticStep(double dt, const Geometry& geometry);
+    // The pair loops compiled for the geometry's source and for one fluid or several (OneFluid, FluidStates).
+    template <class Geometry, class Fluids> void acousticStep(double dt, const Geometry& geometry, const Fluids& fluids);
     void cachePairGeometry();
     void computeDivergenceCorrection();
 

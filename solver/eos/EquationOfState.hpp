@@ -55,12 +55,20 @@ private:
 };
 
 // The equations of state of a case's fluids, as the pair loops look them up: particle i's is that of its material.
-// With one fluid `material` is null and every particle has the first: no per-pair lookup.
+// With one fluid `material` is null and every particle has the first.
 struct FluidStates {
     const EquationOfState* eos = nullptr;       // one per fluid
     const std::int32_t* material = nullptr;     // per particle; null with one fluid
 
     const EquationOfState& of(std::size_t i) const { return material ? eos[material[i]] : *eos; }
+};
+
+// One fluid, as the pair loops are compiled for it apart: no test and no lookup per pair (a tenth of the pair
+// loops' instructions in 2-D).
+struct OneFluid {
+    const EquationOfState* eos = nullptr;
+
+    const EquationOfState& of(std::size_t) const { return *eos; }
 };
 
 } // namespace sluice

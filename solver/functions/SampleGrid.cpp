@@ -23,6 +23,7 @@
 #include <vtkImageData.h>
 #include <vtkNew.h>
 #include <vtkPointData.h>
+#include <vtkSmartPointer.h>
 #include <vtkXMLImageDataWriter.h>
 
 #include <cmath>
@@ -92,9 +93,24 @@ private:
                         this->name(), size, pointText<D>(min_), pointText<D>(max_), pointText<D>(step), this->name(),
                         D == 2 ? "2 per m of depth" : "3", this->sampling()),
             "time,file,fluidVolume");
+        const auto image = sampledImage(s, step);
+        const std::string file = fmt::format("{}_{:.9g}.vti", this->name(), s.time());
+        const auto dir = this->outputDirectory();
+        write(image, dir / file);
+        series_.push_back({s.time(), file});
+        writeCollection(dir / (this->name() + ".pvd"), series_);
+        out.row(fmt::format("{:.9g},{},{:.9g}", s.time(), file, fluidVolume(image, step)));
+    }
 
+    std::array<long, 3> nodes() const {
         std::array<long, 3> n{1, 1, 1};
         for (int k = 0; k < D; ++k) n[k] = cells_[k] + 1;
+        return n;
+    }
+
+    // The grid's nodes with the kernel sums of the snapshot at each.
+    vtkSmartPointer<vtkImageData> sampledImage(const Snapshot<D>& s, const Vec<D>& step) const {
+        const auto n = nodes();
         const std::size_t count = static_cast<std::size_t>(n[0] * n[1] * n[2]);
         vtkNew<vtkDoubleArray> fraction, pressure, velocity, density;
         fraction->SetName("fluidFraction");
@@ -111,9 +127,7 @@ private:
         const double nan = std::numeric_limits<double>::quiet_NaN();
         tbb::parallel_for(tbb::blocked_range<std::size_t>(0, count), [&](const auto& r) {
             for (std::size_t m = r.begin(); m != r.end(); ++m) {
-                // VTK's point order: x fastest, then y, then z.
-                const std::array<long, 3> ijk{static_cast<long>(m % n[0]), static_cast<long>((m / n[0]) % n[1]),
-                                              static_cast<long>(m / (n[0] * n[1]))};
+                const auto ijk = nodeIndex(m, n);
                 Vec<D> x;
                 for (int k = 0; k < D; ++k) x[k] = min_[k] + static_cast<double>(ijk[k]) * step[k];
                 const auto sums = kernelSums(s, x);
@@ -123,30 +137,32 @@ private:
                 for (int k = 0; k < 3; ++k) U[3 * m + k] = k < D && sums.w > 0 ? sums.U[k] / sums.w : k < D ? nan : 0.0;
             }
         });
-
-        // The trapezoidal rule: a node on the edge of the grid stands for half a cell per axis.
-        double volume = 0;
-        for (std::size_t m = 0; m < count; ++m) {
-            double weight = 1;
-            const std::array<long, 3> ijk{static_cast<long>(m % n[0]), static_cast<long>((m / n[0]) % n[1]),
-                                          static_cast<long>(m / (n[0] * n[1]))};
-            for (int k = 0; k < D; ++k) weight *= (ijk[k] == 0 || ijk[k] == n[k] - 1 ? 0.5 : 1.0) * step[k];
-            volume += weight * phi[m];
-        }
-
-        vtkNew<vtkImageData> image;
+        auto image = vtkSmartPointer<vtkImageData>::New();
         image->SetDimensions(static_cast<int>(n[0]), static_cast<int>(n[1]), static_cast<int>(n[2]));
         image->SetOrigin(min_[0], min_[1], D == 3 ? min_[D - 1] : 0.0);
         image->SetSpacing(step[0], step[1], D == 3 ? step[D - 1] : 1.0);
         for (vtkDoubleArray* a : {fraction.Get(), pressure.Get(), density.Get(), velocity.Get()})
             image->GetPointData()->AddArray(a);
+        return image;
+    }
 
-        const std::string file = fmt::format("{}_{:.9g}.vti", this->name(), s.time());
-        const auto dir = this->outputDirectory();
-        write(image, dir / file);
-        series_.push_back({s.time(), file});
-        writeCollection(dir / (this->name() + ".pvd"), series_);
-        out.row(fmt::format("{:.9g},{},{:.9g}", s.time(), file, volume));
+    // VTK's point order: x fastest, then y, then z.
+    static std::array<long, 3> nodeIndex(std::size_t m, const std::array<long, 3>& n) {
+        return {static_cast<long>(m % n[0]), static_cast<long>((m / n[0]) % n[1]), static_cast<long>(m / (n[0] * n[1]))};
+    }
+
+    // The trapezoidal rule over the fluid fraction: a node on the edge of the grid stands for half a cell per axis.
+    double fluidVolume(vtkImageData* image, const Vec<D>& step) const {
+        const auto n = nodes();
+        const double* phi = vtkDoubleArray::SafeDownCast(image->GetPointData()->GetArray("fluidFraction"))->GetPointer(0);
+        double volume = 0;
+        for (std::size_t m = 0, count = static_cast<std::size_t>(n[0] * n[1] * n[2]); m < count; ++m) {
+            const auto ijk = nodeIndex(m, n);
+            double weight = 1;
+            for (int k = 0; k < D; ++k) weight *= (ijk[k] == 0 || ijk[k] == n[k] - 1 ? 0.5 : 1.0) * step[k];
+            volume += weight * phi[m];
+        }
+        return volume;
     }
 
     // To a temporary name, then renamed: ParaView never sees half an image.

@@ -15,13 +15,14 @@
 
 namespace sluice {
 
-template <int D> struct PairInputs {
+// `Fluids` looks up each particle's EOS: FluidStates, or OneFluid, for which the loops are compiled apart.
+template <int D, class Fluids = FluidStates> struct PairInputs {
     const Particles<D>& particles;
     const double* volume;                   // m / rho of every particle, kept current by the integrator
     const Vec<D>* accPrior;                 // per fluid particle: the acceleration without pressure
     const NeighbourSearch<D>& neighbours;
-    FluidStates eos;
-    WallModel<D> wall;
+    Fluids eos;
+    WallModel<D, Fluids> wall;
     const Eigen::Matrix<double, D, D>* correction = nullptr;   // divergence correction B_i, when enabled
     Vec<D> gravity = Vec<D>::Zero();        // for the hydrostatic part of the continuity's pressure difference
 };
@@ -54,8 +55,8 @@ template <int D, bool Periodic> struct LiveGeometry {
 };
 
 // dv_i/dt = a_prior_i + sum_j V_j P_ij / rho_i W'(r) e_ij
-template <int D, class Scheme, class Geometry>
-inline Vec<D> momentum(const PairInputs<D>& in, const Scheme& scheme, const Geometry& geometry, std::size_t i) {
+template <int D, class Fluids, class Scheme, class Geometry>
+inline Vec<D> momentum(const PairInputs<D, Fluids>& in, const Scheme& scheme, const Geometry& geometry, std::size_t i) {
     const auto& P = in.particles;
     const auto& ns = in.neighbours;
     const std::uint32_t* list = ns.neighbours();
@@ -85,8 +86,8 @@ inline Vec<D> momentum(const PairInputs<D>& in, const Scheme& scheme, const Geom
 // With the divergence correction B_i = -(sum_j V_j r_ij (x) grad W)^-1 the gradient becomes B_i grad W, which
 // makes the divergence of any linear velocity field exact on any particle distribution:
 //   drho_i/dt = -rho_i sum_j V_j W' [v_ij . B_i e + (J - (U_L - U_R)) e . B_i e].
-template <bool Corrected, int D, class Scheme, class Geometry>
-inline double continuityPass(const PairInputs<D>& in, const Scheme& scheme, const Geometry& geometry, std::size_t i) {
+template <bool Corrected, int D, class Fluids, class Scheme, class Geometry>
+inline double continuityPass(const PairInputs<D, Fluids>& in, const Scheme& scheme, const Geometry& geometry, std::size_t i) {
     const auto& P = in.particles;
     const auto& ns = in.neighbours;
     const std::uint32_t* list = ns.neighbours();
@@ -121,8 +122,8 @@ inline double continuityPass(const PairInputs<D>& in, const Scheme& scheme, cons
     return -L.rho * sum;
 }
 
-template <int D, class Scheme, class Geometry>
-inline double continuity(const PairInputs<D>& in, const Scheme& scheme, const Geometry& geometry, std::size_t i) {
+template <int D, class Fluids, class Scheme, class Geometry>
+inline double continuity(const PairInputs<D, Fluids>& in, const Scheme& scheme, const Geometry& geometry, std::size_t i) {
     return in.correction ? continuityPass<true>(in, scheme, geometry, i) : continuityPass<false>(in, scheme, geometry, i);
 }
 

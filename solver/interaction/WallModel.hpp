@@ -31,9 +31,10 @@ template <int D> inline PairGeometry<D> pairGeometry(const Vec<D>& separation, c
     return {separation * (-1.0 / r), r, kernel.dW(r)};
 }
 
-template <int D> struct WallModel {
+// `Fluids` looks up the fluid particle's EOS (FluidStates, or OneFluid in the pair loops of a one-fluid case).
+template <int D, class Fluids = FluidStates> struct WallModel {
     const Particles<D>* particles = nullptr;
-    FluidStates eos;                    // the wall state takes the EOS of the fluid particle it answers
+    Fluids eos;                         // the wall state takes the EOS of the fluid particle it answers
     const Vec<D>* accPrior = nullptr;   // per fluid particle: the acceleration without pressure
     const Vec<D>* normal = nullptr;     // per fluid particle, into the fluid; null: reflect along e_iw
 

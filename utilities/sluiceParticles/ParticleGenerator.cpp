@@ -392,6 +392,53 @@ template <int D> std::string describe(const RegionReport<D>& r) {
 template std::string describe<2>(const RegionReport<2>&);
 template std::string describe<3>(const RegionReport<3>&);
 
+namespace {
+
+// Particles closer than half a spacing (overlapping regions) would start with an enormous pressure, or at one
+// point, where the pair direction is undefined.
+template <int D> void checkOverlaps(const Particles<D>& P, double dx, const Dict& dict) {
+    Box<D> box;
+    box.lo = P.pos[0];
+    box.hi = P.pos[0];
+    for (const auto& x : P.pos) box.lo = box.lo.cwiseMin(x), box.hi = box.hi.cwiseMax(x);
+    box.lo.array() -= dx;
+    box.hi.array() += dx;
+    // Cells of a quarter spacing would cost memory for nothing: search at 2 dx, test the distance.
+    NeighbourSearch<D> search(box, 2.0 * dx);
+    search.build(P);
+    for (std::size_t i = 0; i < P.nFluid; ++i)
+        search.forEachNeighbour(i, P.pos, Row::all, [&](const Neighbour<D>& n) {
+            if (n.d.norm() < 0.5 * dx)
+                dict.fail("regions", fmt::format("fluid particle at [{}] lies within dx/2 of a {} particle: {} regions "
+                                                 "overlap{}", fmt::join(P.pos[i], ", "), n.wall ? "wall" : "fluid",
+                                                 n.wall ? "fluid and wall" : "fluid",
+                                                 n.wall ? " (a wall region listed after the fluid cuts the fluid out)" : ""));
+        });
+}
+
+// The particles of the seeds, fluid first, each part in region order.
+template <int D> Particles<D> particlesOf(std::vector<Seed<D>>& seeds, const PhysicalProperties& physics, const Dict& dict) {
+    std::stable_partition(seeds.begin(), seeds.end(), [](const Seed<D>& s) { return s.body < 0; });
+    const auto nFluid = static_cast<std::size_t>(
+        std::count_if(seeds.begin(), seeds.end(), [](const Seed<D>& s) { return s.body < 0; }));
+    if (nFluid == 0) dict.fail("regions", "no region gives fluid particles");
+    Particles<D> P;
+    P.layOut(nFluid, seeds.size() - nFluid);
+    const auto eos = physics.equationsOfState();
+    for (std::size_t i = 0; i < seeds.size(); ++i) {
+        P.pos[i] = seeds[i].pos;
+        P.vel[i] = seeds[i].vel;
+        P.rho[i] = seeds[i].rho;
+        P.mass[i] = seeds[i].rho * seeds[i].volume;
+        P.material[i] = seeds[i].body < 0 ? seeds[i].fluid : seeds[i].body;
+        P.p[i] = eos[static_cast<std::size_t>(seeds[i].fluid)].pressure(seeds[i].rho);
+        P.id[i] = static_cast<std::int64_t>(i);
+    }
+    return P;
+}
+
+} // namespace
+
 template <int D> GeneratedCase<D> generateParticles(const fs::path& caseDir) {
     const PhysicalProperties physics = PhysicalProperties::read(caseDir);
     const Dict dict = Dict::read(caseDir / "system/particleDict", "system/particleDict");
@@ -434,51 +481,9 @@ template <int D> GeneratedCase<D> generateParticles(const fs::path& caseDir) {
         if (body < 0) setFluidState<D>(r, properties, g, dx, report.fitExtent, placed.spacing, seeds, first);
         reports.push_back(report);
     }
-    // Fluid first, each part in region order.
-    std::stable_partition(seeds.begin(), seeds.end(), [](const Seed<D>& s) { return s.body < 0; });
-    const auto nFluid = static_cast<std::size_t>(
-        std::count_if(seeds.begin(), seeds.end(), [](const Seed<D>& s) { return s.body < 0; }));
-    if (nFluid == 0) dict.fail("regions", "no region gives fluid particles");
-
-    GeneratedCase<D> out;
-    out.dx = dx;
-    out.regions = std::move(reports);
-    auto& P = out.particles;
-    P.layOut(nFluid, seeds.size() - nFluid);
-    const auto eos = physics.equationsOfState();
-    for (std::size_t i = 0; i < seeds.size(); ++i) {
-        P.pos[i] = seeds[i].pos;
-        P.vel[i] = seeds[i].vel;
-        P.rho[i] = seeds[i].rho;
-        P.mass[i] = seeds[i].rho * seeds[i].volume;
-        P.material[i] = seeds[i].body < 0 ? seeds[i].fluid : seeds[i].body;
-        P.p[i] = eos[static_cast<std::size_t>(seeds[i].fluid)].pressure(seeds[i].rho);
-        P.id[i] = static_cast<std::int64_t>(i);
-    }
+    GeneratedCase<D> out{dx, particlesOf(seeds, physics, dict), std::move(reports)};
     seeds = {};
-
-    // Particles closer than half a spacing (overlapping regions) would start with an enormous pressure, or at
-    // one point, where the pair direction is undefined.
-    {
-        Box<D> box;
-        box.lo = P.pos[0];
-        box.hi = P.pos[0];
-        for (const auto& x : P.pos) box.lo = box.lo.cwiseMin(x), box.hi = box.hi.cwiseMax(x);
-        box.lo.array() -= dx;
-        box.hi.array() += dx;
-        // Cells of a quarter spacing would cost memory for nothing: search at 2 dx, test the distance.
-        NeighbourSearch<D> search(box, 2.0 * dx);
-        search.build(P);
-        for (std::size_t i = 0; i < P.nFluid; ++i)
-            for (std::size_t k = search.rowBegin(i); k < search.rowEnd(i); ++k)
-                if ((P.pos[i] - P.pos[search.neighbours()[k]]).norm() < 0.5 * dx)
-                    dict.fail("regions", fmt::format("fluid particle at [{}] lies within dx/2 of a {} particle: "
-                                                     "{} regions overlap{}", fmt::join(P.pos[i], ", "),
-                                                     k < search.wallBegin(i) ? "fluid" : "wall",
-                                                     k < search.wallBegin(i) ? "fluid" : "fluid and wall",
-                                                     k < search.wallBegin(i) ? "" : " (a wall region listed after "
-                                                     "the fluid cuts the fluid out)"));
-    }
+    checkOverlaps(out.particles, dx, dict);
     return out;
 }
 
