@@ -11,6 +11,7 @@ add_library(sluice SHARED
   ${FUNCTIONS}
   io/TimeDirectory.cpp
   io/TimeSelection.cpp
+  motion/RigidMotion.cpp
   neighbours/NeighbourSearch.cpp
   time/RunTime.cpp
   app/CaseLoader.cpp

@@ -9,6 +9,7 @@ add_executable(unitTests
   unit/testDensityFilter.cpp
   unit/testParticleCollisions.cpp
   unit/testWallFriction.cpp
+  unit/testRigidMotion.cpp
   unit/testDict.cpp
   unit/testTimeDirectory.cpp
   unit/testParticleGenerator.cpp

@@ -80,8 +80,11 @@ PhysicalProperties::Fluid parseFluid(const Dict& fluid, const std::string& name)
 }
 
 PhysicalProperties::Wall parseWall(const Dict& w, const std::string& name, const PhysicalProperties& pp) {
-    w.allowOnly({"noSlip", "velocity", "friction"});
+    w.allowOnly({"noSlip", "velocity", "friction", "motion"});
     PhysicalProperties::Wall wall{name, w.getOr<bool>("noSlip", true)};
+    wall.moving = w.has("motion");
+    if (wall.moving && w.has("velocity"))
+        w.fail("velocity", "a moving wall's velocity comes from its motion: give 'motion' or 'velocity', not both");
     if (w.has("velocity")) {
         const auto v = w.numbers("velocity", static_cast<std::size_t>(pp.dimension));
         std::copy(v.begin(), v.end(), wall.velocity.begin());

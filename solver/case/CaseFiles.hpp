@@ -39,6 +39,7 @@ struct PhysicalProperties {
         bool noSlip = true;
         std::array<double, 3> velocity{0, 0, 0};
         bool logLawFriction = false;   // friction: logLaw, the shear stress of a smooth turbulent wall
+        bool moving = false;           // it has a `motion` entry, which the bodyMotion effect reads
     };
     std::vector<Wall> walls;
     std::array<bool, 3> periodic{false, false, false};

@@ -107,7 +107,7 @@ Simulation<D>::Simulation(const CaseSetup& setup, Particles<D> particles, const 
     accPrior_.assign(particles_.nFluid, Vec<D>::Zero());
     for (int k = 0; k < D; ++k) gravity_[k] = setup.physics.gravity[k];
     for (auto& e : effects_) e->initialise(*this);
-    for (const auto& e : effects_) wallSpeed_ = std::max(wallSpeed_, e->maxWallSpeed());
+    updateWallSpeed();
     updateFromDensity();
     watch([](std::size_t) {});
 }
@@ -150,6 +150,11 @@ template <int D> void Simulation<D>::updateFromDensity() {
         if (i < P.nFluid) P.p[i] = eosOf(i).pressure(P.rho[i]);
         volume_[i] = P.mass[i] / P.rho[i];
     });
+}
+
+template <int D> void Simulation<D>::updateWallSpeed() {
+    wallSpeed_ = 0;
+    for (const auto& e : effects_) wallSpeed_ = std::max(wallSpeed_, e->maxWallSpeed());
 }
 
 template <int D> double Simulation<D>::advectionStepSize() const {
@@ -235,6 +240,7 @@ template <int D> void Simulation<D>::cachePairGeometry() {
 }
 
 template <int D> void Simulation<D>::advance(double tStop) {
+    updateWallSpeed();
     const StepContext step{time_, std::min(advectionStepSize(), tStop - time_)};
     refreshNeighbours();
     for (auto& e : effects_) e->filterDensity(*this, step);

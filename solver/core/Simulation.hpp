@@ -81,6 +81,7 @@ public:
 
 private:
     double acousticStepSize() const;
+    void updateWallSpeed();   // from the bodies' last sub-step
     void acousticStep(double dt);
     // Applies `update(i)` to every fluid particle and gathers the step statistics in the same pass.
     template <class Update> void watch(const Update& update);

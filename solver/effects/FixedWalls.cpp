@@ -20,7 +20,9 @@ public:
         for (const auto& w : walls_) {
             const bool sliding = w.velocity != std::array<double, 3>{0, 0, 0};
             items.push_back(fmt::format("{} ({}{})", w.name, w.noSlip ? "no-slip" : "slip",
-                                        sliding ? fmt::format(", sliding at ({}) m/s", fmt::join(w.velocity.begin(), w.velocity.begin() + D, ", ")) : ""));
+                                        w.moving ? ", moving (bodyMotion)"
+                                        : sliding ? fmt::format(", sliding at ({}) m/s", fmt::join(w.velocity.begin(), w.velocity.begin() + D, ", "))
+                                                  : ""));
         }
         return fmt::format("one-sided Riemann problem, hydrostatic pressure extrapolation; {}", fmt::join(items, ", "));
     }
@@ -36,6 +38,7 @@ public:
         for (std::size_t w = 0; w < P.size(); ++w) {
             if (P.kind[w] != Kind::wall) continue;
             const auto& wall = walls_.at(static_cast<std::size_t>(P.material[w]));
+            if (wall.moving) continue;   // bodyMotion sets its particles' kinematics
             for (int k = 0; k < D; ++k) P.vel[w][k] = wall.velocity[k];
             P.acc[w].setZero();
         }

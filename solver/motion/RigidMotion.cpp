@@ -1,0 +1,191 @@
+#include "motion/RigidMotion.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <numbers>
+
+namespace sluice {
+
+namespace {
+
+constexpr double pi = std::numbers::pi;
+
+std::string text(const Vec3& v, int dimension) {
+    return dimension == 2 ? fmt::format("[{}, {}]", v.x(), v.y()) : fmt::format("[{}, {}, {}]", v.x(), v.y(), v.z());
+}
+
+// A point or vector of the case's dimension; z = 0 in 2-D.
+Vec3 vectorAt(const Dict& d, const std::string& key, int dimension) {
+    const auto v = d.numbers(key, static_cast<std::size_t>(dimension));
+    return {v[0], v[1], dimension == 3 ? v[2] : 0.0};
+}
+
+// The unit axis of a rotation: given in 3-D; in 2-D z, which the case may also say.
+Vec3 axisAt(const Dict& d, int dimension) {
+    if (dimension == 2 && !d.has("axis")) return Vec3::UnitZ();
+    const auto v = d.numbers("axis", 3);
+    const Vec3 axis(v[0], v[1], v[2]);
+    if (!(axis.norm() > 0)) d.fail("axis", "must not be zero");
+    if (dimension == 2 && (axis.x() != 0 || axis.y() != 0)) d.fail("axis", "a 2-D case rotates about z: [0, 0, 1]");
+    return axis.normalized();
+}
+
+// The angular frequency from exactly one of `omega` (rad/s) or the other key given (period in s, or rpm).
+double frequencyAt(const Dict& d, const std::string& other) {
+    if (d.has("omega") == d.has(other)) d.failHere(fmt::format("give one of 'omega' (rad/s) or '{}'", other));
+    if (d.has("omega")) return d.get<double>("omega");
+    if (other == "rpm") return d.get<double>("rpm") * 2 * pi / 60;
+    return 2 * pi / d.positive(other);
+}
+
+Ramp rampAt(const Dict& d) {
+    const double time = d.getOr<double>("rampTime", 0.0);
+    if (time < 0) d.fail("rampTime", fmt::format("must not be negative, got {}", time));
+    return {time};
+}
+
+std::string rampText(const Ramp& ramp) { return ramp.time > 0 ? fmt::format(", ramped over {} s", ramp.time) : ""; }
+
+// The ramped oscillation r(t) (sin(w t + phase) - sin(phase)), zero at t = 0, with its first two derivatives.
+struct Oscillation {
+    double omega, phase;
+    Ramp ramp;
+    std::array<double, 3> at(double t) const {
+        const double s = std::sin(omega * t + phase), c = std::cos(omega * t + phase);
+        const double q = s - std::sin(phase), dq = omega * c, d2q = -omega * omega * s;
+        const double r = ramp.value(t), dr = ramp.rate(t), d2r = ramp.curvature(t);
+        return {r * q, dr * q + r * dq, d2r * q + 2 * dr * dq + r * d2q};
+    }
+};
+
+class Linear : public RigidMotion {
+public:
+    Linear(const Dict& d, int dimension) : dimension_(dimension), velocity_(vectorAt(d, "velocity", dimension)), ramp_(rampAt(d)) {}
+    RigidPose at(double t) const override {
+        RigidPose pose;
+        pose.displacement = velocity_ * ramp_.integral(t);
+        pose.velocity = velocity_ * ramp_.value(t);
+        pose.acceleration = velocity_ * ramp_.rate(t);
+        return pose;
+    }
+    std::string describe() const override {
+        return fmt::format("linear at {} m/s{}", text(velocity_, dimension_), rampText(ramp_));
+    }
+
+private:
+    int dimension_;
+    Vec3 velocity_;
+    Ramp ramp_;
+};
+
+class Rotating : public RigidMotion {
+public:
+    Rotating(const Dict& d, int dimension) :
+        dimension_(dimension), origin_(vectorAt(d, "origin", dimension)), axis_(axisAt(d, dimension)),
+        omega_(frequencyAt(d, "rpm")), ramp_(rampAt(d)) {}
+    RigidPose at(double t) const override {
+        RigidPose pose;
+        pose.origin = origin_;
+        pose.rotation = Eigen::AngleAxisd(omega_ * ramp_.integral(t), axis_).toRotationMatrix();
+        pose.omega = omega_ * ramp_.value(t) * axis_;
+        pose.alpha = omega_ * ramp_.rate(t) * axis_;
+        return pose;
+    }
+    std::string describe() const override {
+        return fmt::format("rotating about {} axis {} at {} rad/s{}", text(origin_, dimension_), text(axis_, 3), omega_,
+                           rampText(ramp_));
+    }
+
+private:
+    int dimension_;
+    Vec3 origin_, axis_;
+    double omega_;
+    Ramp ramp_;
+};
+
+class OscillatingLinear : public RigidMotion {
+public:
+    OscillatingLinear(const Dict& d, int dimension) :
+        dimension_(dimension), amplitude_(vectorAt(d, "amplitude", dimension)),
+        oscillation_{frequencyAt(d, "period"), d.getOr<double>("phase", 0.0), rampAt(d)} {}
+    RigidPose at(double t) const override {
+        const auto [q, dq, d2q] = oscillation_.at(t);
+        RigidPose pose;
+        pose.displacement = amplitude_ * q;
+        pose.velocity = amplitude_ * dq;
+        pose.acceleration = amplitude_ * d2q;
+        return pose;
+    }
+    std::string describe() const override {
+        return fmt::format("oscillatingLinear, amplitude {} m, omega {} rad/s, phase {}{}", text(amplitude_, dimension_),
+                           oscillation_.omega, oscillation_.phase, rampText(oscillation_.ramp));
+    }
+
+private:
+    int dimension_;
+    Vec3 amplitude_;
+    Oscillation oscillation_;
+};
+
+class OscillatingRotating : public RigidMotion {
+public:
+    OscillatingRotating(const Dict& d, int dimension) :
+        dimension_(dimension), origin_(vectorAt(d, "origin", dimension)), axis_(axisAt(d, dimension)),
+        amplitude_(d.get<double>("amplitude") * pi / 180),
+        oscillation_{frequencyAt(d, "period"), d.getOr<double>("phase", 0.0), rampAt(d)} {}
+    RigidPose at(double t) const override {
+        const auto [q, dq, d2q] = oscillation_.at(t);
+        RigidPose pose;
+        pose.origin = origin_;
+        pose.rotation = Eigen::AngleAxisd(amplitude_ * q, axis_).toRotationMatrix();
+        pose.omega = amplitude_ * dq * axis_;
+        pose.alpha = amplitude_ * d2q * axis_;
+        return pose;
+    }
+    std::string describe() const override {
+        return fmt::format("oscillatingRotating about {} axis {}, amplitude {} deg, omega {} rad/s, phase {}{}",
+                           text(origin_, dimension_), text(axis_, 3), amplitude_ * 180 / pi, oscillation_.omega,
+                           oscillation_.phase, rampText(oscillation_.ramp));
+    }
+
+private:
+    int dimension_;
+    Vec3 origin_, axis_;
+    double amplitude_;
+    Oscillation oscillation_;
+};
+
+} // namespace
+
+double Ramp::value(double t) const { return t >= time ? 1.0 : t <= 0 ? 0.0 : 0.5 * (1 - std::cos(pi * t / time)); }
+double Ramp::rate(double t) const { return t >= time || t <= 0 ? 0.0 : 0.5 * pi / time * std::sin(pi * t / time); }
+double Ramp::curvature(double t) const {
+    return t >= time || t < 0 ? 0.0 : 0.5 * pi * pi / (time * time) * std::cos(pi * t / time);
+}
+double Ramp::integral(double t) const {
+    if (t >= time) return t - 0.5 * time;   // the ramp's own integral is T / 2
+    if (t <= 0) return 0;
+    return 0.5 * t - 0.5 * time / pi * std::sin(pi * t / time);
+}
+
+std::unique_ptr<RigidMotion> readMotion(const Dict& d, int dimension) {
+    const std::string type = d.choice("type", {"linear", "rotating", "oscillatingLinear", "oscillatingRotating"});
+    if (type == "linear") {
+        d.allowOnly({"type", "velocity", "rampTime"});
+        return std::make_unique<Linear>(d, dimension);
+    }
+    if (type == "rotating") {
+        d.allowOnly({"type", "origin", "axis", "omega", "rpm", "rampTime"});
+        return std::make_unique<Rotating>(d, dimension);
+    }
+    d.allowOnly({"type", "origin", "axis", "amplitude", "omega", "period", "phase", "rampTime"});
+    if (type == "oscillatingLinear") {
+        for (const char* key : {"origin", "axis"})
+            if (d.has(key)) d.fail(key, "an oscillatingLinear motion translates: it has no origin or axis");
+        return std::make_unique<OscillatingLinear>(d, dimension);
+    }
+    return std::make_unique<OscillatingRotating>(d, dimension);
+}
+
+} // namespace sluice
