@@ -29,6 +29,7 @@ add_executable(physicsTests
   physics/testPostProcess.cpp
   physics/testStabilityMonitors.cpp
   physics/testBodyForceTable.cpp
+  physics/testStokesSecondProblem.cpp
   physics/testTwoFluids.cpp
   physics/testTestCase.cpp
 )
