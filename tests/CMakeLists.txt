@@ -30,6 +30,7 @@ add_executable(physicsTests
   physics/testStabilityMonitors.cpp
   physics/testBodyForceTable.cpp
   physics/testStokesSecondProblem.cpp
+  physics/testTaylorCouette.cpp
   physics/testTwoFluids.cpp
   physics/testTestCase.cpp
 )
