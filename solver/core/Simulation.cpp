@@ -326,7 +326,7 @@ void Simulation<D>::acousticStep(double dt, const Geometry& geometry, const Flui
 }
 
 template <int D> std::size_t Simulation<D>::memoryBytes() const {
-    const std::size_t perParticle = 3 * sizeof(Vec<D>) + 4 * sizeof(double) + 8 + 4;
+    const std::size_t perParticle = 3 * sizeof(Vec<D>) + 4 * sizeof(double) + 8 + 4 + 1;   // ... id, material, kind
     return particles_.size() * perParticle + neighbours_.memoryBytes() +
            (accPrior_.capacity() + posAtBuild_.capacity()) * sizeof(Vec<D>) +
            pairCache_.capacity() * sizeof(CompactGeometry<D>) + correction_.capacity() * sizeof(correction_[0]) + (scratch_.capacity() + volume_.capacity()) * sizeof(double);

@@ -62,15 +62,11 @@ public:
     const Kernel& kernel() const { return kernel_; }
     // The equation of state of each fluid, and of particle i (by its material).
     const std::vector<EquationOfState>& equationsOfState() const { return eos_; }
-    // With one fluid no material is read: the per-particle loops of every sub-step stream one array less.
+    // With one fluid no material is read (the pair loops are compiled apart for it: OneFluid).
     const EquationOfState& eosOf(std::size_t i) const { return fluidStates().of(i); }
     FluidStates fluidStates() const { return {eos_.data(), eos_.size() > 1 ? particles_.material.data() : nullptr}; }
     const CaseSetup& setup() const { return setup_; }
     std::vector<Vec<D>>& priorAcceleration() { return accPrior_; }
-    // The walls as the pair passes see them in this advection step.
-    WallModel<D> wallModel() const {
-        return {&particles_, fluidStates(), accPrior_.data(), setup_.hasWalls ? wallNormal_.data() : nullptr};
-    }
     std::vector<double>& scratch() { return scratch_; }
     // Pressure and volume from the density, after anything changed the density.
     void updateFromDensity();

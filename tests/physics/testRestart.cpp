@@ -56,3 +56,35 @@ TEST(Restart, FromEveryWrittenTimeEqualsStraightRun) {
         expectSameParticles(reference, restart.latest<2>());
     }
 }
+
+// A moving body's state is its particles' positions at the written time: its pose there follows from the time,
+// and it moves on by the pose's increments, so a restart goes on as the straight run, walls and water alike.
+TEST(Restart, MovingBodyRestartsBitForBit) {
+    cases::TestCase straight("damBreak2D", "straightMoving"), split("damBreak2D", "splitMoving");
+    for (auto* c : {&straight, &split}) {
+        c->write("constant/physicalProperties",
+                 "dimension: 2\ngravity: [0, -9.81]\n"
+                 "fluids:\n  water: { rho0: 1000, nu: 0, Umax: 3.43, eos: { type: linear } }\n"
+                 "walls:\n  tank: { noSlip: false, motion: { type: oscillatingRotating, origin: [1.61, 0], "
+                 "amplitude: 2, period: 0.5, rampTime: 0.05 } }\n");
+        c->set("system/particleDict", "dx", "0.03");
+        c->set("system/controlDict", "writeInterval", "0.05");
+        c->set("system/controlDict", "endTime", "0.2");
+        c->generate<2>();
+    }
+    ASSERT_EQ(straight.run(2), 0) << straight.log();
+    EXPECT_NE(straight.log().find("tank: oscillatingRotating"), std::string::npos) << straight.log();
+    split.set("system/controlDict", "endTime", "0.1");
+    ASSERT_EQ(split.run(2), 0) << split.log();
+    split.set("system/controlDict", "endTime", "0.2");
+    ASSERT_EQ(split.run(1), 0) << split.log();
+    const auto a = straight.latest<2>(), b = split.latest<2>();
+    expectSameParticles(a, b);
+    // The tank did turn: its particles are not where they started.
+    const auto start = straight.read<2>("0");
+    double moved = 0;
+    for (std::size_t w = start.particles.nFluid; w < start.particles.size(); ++w)
+        for (std::size_t v = a.particles.nFluid; v < a.particles.size(); ++v)
+            if (a.particles.id[v] == start.particles.id[w]) moved = std::max(moved, (a.particles.pos[v] - start.particles.pos[w]).norm());
+    EXPECT_GT(moved, 0.01);
+}
