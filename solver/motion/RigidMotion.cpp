@@ -1,9 +1,11 @@
 #include "motion/RigidMotion.hpp"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <cmath>
 #include <numbers>
+#include <vector>
 
 namespace sluice {
 
@@ -156,6 +158,60 @@ private:
     Oscillation oscillation_;
 };
 
+// Motions applied one after another (a gear turning on its axis, then carried by a moving carrier). Each pose
+// is the map x = R X + b; the composite of the inner (first) and the outer is R = R_o R_i, b = R_o b_i + b_o,
+// with omega = omega_o + R_o omega_i and the rates of b by the product rule.
+class MultiMotion : public RigidMotion {
+public:
+    MultiMotion(const Dict& d, int dimension) {
+        for (const Dict& m : d.list("motions")) {
+            if (m.has("type") && m.get<std::string>("type") == "multiMotion") m.fail("type", "a multiMotion cannot hold another");
+            motions_.push_back(readMotion(m, dimension));
+        }
+        if (motions_.empty()) d.fail("motions", "give at least one motion");
+    }
+    RigidPose at(double t) const override {
+        Map total = Map::of(motions_.front()->at(t));
+        for (std::size_t k = 1; k < motions_.size(); ++k) total = Map::of(motions_[k]->at(t)).after(total);
+        RigidPose pose;   // origin 0: the reference point is b
+        pose.displacement = total.b;
+        pose.rotation = total.R;
+        pose.velocity = total.db;
+        pose.acceleration = total.d2b;
+        pose.omega = total.omega;
+        pose.alpha = total.alpha;
+        return pose;
+    }
+    std::string describe() const override {
+        std::vector<std::string> parts;
+        for (const auto& m : motions_) parts.push_back(m->describe());
+        return fmt::format("multiMotion: {}", fmt::join(parts, ", then "));
+    }
+
+private:
+    // x = R X + b, with the rates of b, and the angular velocity and acceleration of R.
+    struct Map {
+        Mat3 R;
+        Vec3 b, db, d2b, omega, alpha;
+        static Map of(const RigidPose& p) {
+            const Vec3 Ro = p.rotation * p.origin;
+            return {p.rotation, p.centre() - Ro, p.velocity - p.omega.cross(Ro),
+                    p.acceleration - p.alpha.cross(Ro) - p.omega.cross(p.omega.cross(Ro)), p.omega, p.alpha};
+        }
+        // This map applied after `inner`.
+        Map after(const Map& inner) const {
+            const Vec3 Rb = R * inner.b, Rdb = R * inner.db, Rw = R * inner.omega;
+            return {R * inner.R,
+                    Rb + b,
+                    omega.cross(Rb) + Rdb + db,
+                    alpha.cross(Rb) + omega.cross(omega.cross(Rb)) + 2 * omega.cross(Rdb) + R * inner.d2b + d2b,
+                    omega + Rw,
+                    alpha + R * inner.alpha + omega.cross(Rw)};
+        }
+    };
+    std::vector<std::unique_ptr<RigidMotion>> motions_;
+};
+
 } // namespace
 
 double Ramp::value(double t) const { return t >= time ? 1.0 : t <= 0 ? 0.0 : 0.5 * (1 - std::cos(pi * t / time)); }
@@ -170,7 +226,12 @@ double Ramp::integral(double t) const {
 }
 
 std::unique_ptr<RigidMotion> readMotion(const Dict& d, int dimension) {
-    const std::string type = d.choice("type", {"linear", "rotating", "oscillatingLinear", "oscillatingRotating"});
+    const std::string type =
+        d.choice("type", {"linear", "rotating", "oscillatingLinear", "oscillatingRotating", "multiMotion"});
+    if (type == "multiMotion") {
+        d.allowOnly({"type", "motions"});
+        return std::make_unique<MultiMotion>(d, dimension);
+    }
     if (type == "linear") {
         d.allowOnly({"type", "velocity", "rampTime"});
         return std::make_unique<Linear>(d, dimension);

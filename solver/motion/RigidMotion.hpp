@@ -54,7 +54,8 @@ public:
     virtual std::string describe() const = 0;   // for the log
 };
 
-// Reads a `motion` dictionary of a wall body: type linear, rotating, oscillatingLinear or oscillatingRotating.
+// Reads a `motion` dictionary of a wall body: type linear, rotating, oscillatingLinear, oscillatingRotating, or
+// multiMotion, a list `motions` of these applied in order (the first moves the body, the next moves the result).
 // Every error (an unknown type, a zero axis, a period that is not positive) is one file:line: key line.
 std::unique_ptr<RigidMotion> readMotion(const Dict& motion, int dimension);
 

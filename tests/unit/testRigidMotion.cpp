@@ -67,6 +67,20 @@ TEST(RigidMotion, VelocityAndAccelerationAreTheDerivativesOfThePosition) {
     }
 }
 
+TEST(RigidMotion, ComposedMotionsAreRigidWithTheirDerivatives) {
+    // A paddle turning about its own axis while its carrier oscillates and rolls: the rates of the composite.
+    expectRatesAreDerivatives(*motion(
+        "{ type: multiMotion, motions: [ { type: rotating, origin: [0.2, 0.1, 0], axis: [0, 0, 1], omega: 3, rampTime: 0.3 },"
+        " { type: oscillatingRotating, origin: [0, 0, -0.5], axis: [1, 0, 0], amplitude: 10, period: 0.9 },"
+        " { type: oscillatingLinear, amplitude: [0.1, 0.05, 0], period: 1.1, phase: 0.4 } ] }"));
+    // A gear on a carrier: the gear's point is first turned about the gear's axis, then carried.
+    const auto gear = motion("{ type: multiMotion, motions: [ { type: rotating, origin: [1, 0], omega: 1.5707963267948966 },"
+                             " { type: linear, velocity: [0, 2] } ] }", 2);
+    const Vec3 x = positionOf(*gear, Vec3(2, 0, 0), 1.0);   // a quarter turn about (1, 0), then 2 m up
+    EXPECT_NEAR(x.x(), 1.0, 1e-15);
+    EXPECT_NEAR(x.y(), 3.0, 1e-15);
+}
+
 TEST(RigidMotion, ClosedFormPoses) {
     // A quarter turn about z in one second: (1, 0) goes to (0, 1), at speed omega r, accelerated towards the axis.
     const auto turn = motion("{ type: rotating, origin: [0, 0], omega: 1.5707963267948966 }", 2);
@@ -94,7 +108,9 @@ TEST(RigidMotion, ClosedFormPoses) {
 TEST(RigidMotion, EntryErrorsNameFileLineAndKey) {
     EXPECT_EQ(errorOf("{ type: spinning }"),
               "constant/physicalProperties:1: key 'type': unknown type 'spinning'; valid types: linear, rotating, "
-              "oscillatingLinear, oscillatingRotating");
+              "oscillatingLinear, oscillatingRotating, multiMotion");
+    EXPECT_EQ(errorOf("{ type: multiMotion, motions: [ { type: multiMotion, motions: [] } ] }"),
+              "constant/physicalProperties:1: key 'motions[0].type': a multiMotion cannot hold another");
     EXPECT_EQ(errorOf("{ type: rotating, origin: [0, 0, 0], axis: [0, 0, 0], omega: 1 }"),
               "constant/physicalProperties:1: key 'axis': must not be zero");
     EXPECT_EQ(errorOf("{ type: rotating, origin: [0, 0, 0], axis: [0, 0, 1], omega: 1, rpm: 60 }"),
