@@ -6,6 +6,7 @@ add_library(sluice SHARED
   case/Arguments.cpp
   case/CaseFiles.cpp
   case/Dict.cpp
+  case/TimeTable.cpp
   core/Simulation.cpp
   ${EFFECTS}
   ${FUNCTIONS}

@@ -27,7 +27,7 @@ public:
             if (!wall.has("motion")) continue;
             motionOfBody_[b] = static_cast<int>(motions_.size());
             names_.push_back(s.physics.walls[b].name);
-            motions_.push_back(readMotion(wall.sub("motion"), D));
+            motions_.push_back(readMotion(wall.sub("motion"), D, s.caseDir));
         }
     }
     std::string name() const override { return "bodyMotion"; }

@@ -1,9 +1,15 @@
 #include "motion/RigidMotion.hpp"
 
+#include "case/TimeTable.hpp"
+
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
+#include <Eigen/SparseCholesky>
+
+#include <algorithm>
 #include <cmath>
+#include <fstream>
 #include <numbers>
 #include <vector>
 
@@ -158,15 +164,106 @@ private:
     Oscillation oscillation_;
 };
 
+// The cubic spline through the rows (t_k, y_k) with zero slope at the first and last rows, held constant outside
+// them: position, rate and second rate are continuous inside the table and the rate joins the holds at zero.
+class ClampedSpline {
+public:
+    ClampedSpline(std::vector<double> t, std::vector<double> y) : t_(std::move(t)), y_(std::move(y)), m_(t_.size(), 0.0) {
+        const std::size_t n = t_.size();
+        if (n < 2) return;
+        // The second derivatives M_k: h_{k-1} M_{k-1} + 2 (h_{k-1} + h_k) M_k + h_k M_{k+1} = 6 (s_k - s_{k-1}),
+        // with the slopes s_k of the rows and the clamped ends' s_{-1} = s_n = 0. Symmetric positive definite.
+        std::vector<Eigen::Triplet<double>> entries;
+        Eigen::VectorXd rhs = Eigen::VectorXd::Zero(static_cast<long>(n));
+        for (std::size_t k = 0; k + 1 < n; ++k) {
+            const double h = t_[k + 1] - t_[k], slope = (y_[k + 1] - y_[k]) / h;
+            const auto i = static_cast<int>(k), j = static_cast<int>(k + 1);
+            entries.insert(entries.end(), {{i, i, 2 * h}, {j, j, 2 * h}, {i, j, h}, {j, i, h}});
+            rhs[i] += 6 * slope;
+            rhs[j] -= 6 * slope;
+        }
+        Eigen::SparseMatrix<double> A(static_cast<long>(n), static_cast<long>(n));
+        A.setFromTriplets(entries.begin(), entries.end());
+        const Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver(A);
+        const Eigen::VectorXd m = solver.solve(rhs);
+        for (std::size_t k = 0; k < n; ++k) m_[k] = m[static_cast<long>(k)];
+    }
+    // y, dy/dt, d2y/dt2 at t.
+    std::array<double, 3> at(double t) const {
+        if (t <= t_.front()) return {y_.front(), 0, 0};
+        if (t >= t_.back()) return {y_.back(), 0, 0};
+        const auto k = static_cast<std::size_t>(std::upper_bound(t_.begin(), t_.end(), t) - t_.begin()) - 1;
+        const double h = t_[k + 1] - t_[k], A = (t_[k + 1] - t) / h, B = (t - t_[k]) / h;
+        return {A * y_[k] + B * y_[k + 1] + ((A * A * A - A) * m_[k] + (B * B * B - B) * m_[k + 1]) * h * h / 6,
+                (y_[k + 1] - y_[k]) / h - (3 * A * A - 1) * h * m_[k] / 6 + (3 * B * B - 1) * h * m_[k + 1] / 6,
+                A * m_[k] + B * m_[k + 1]};
+    }
+
+private:
+    std::vector<double> t_, y_, m_;
+};
+
+// A motion from a table of rows t, x, y[, z] (the displacement of the body), with an angle in degrees about
+// `axis` through `origin` (carried with the body) as one more column when the entry gives `origin`; as
+// nanoFluidX's POSITION_FILE and DualSPHysics' mvfile/mvrotfile. Interpolated by clamped cubic splines: a
+// piecewise-linear table would have no acceleration and jumps in velocity.
+class Table : public RigidMotion {
+public:
+    Table(const Dict& d, int dimension, const std::filesystem::path& caseDir) :
+        dimension_(dimension), file_(d.get<std::string>("file")), rotates_(d.has("origin")) {
+        if (rotates_) origin_ = vectorAt(d, "origin", dimension), axis_ = axisAt(d, dimension);
+        else if (d.has("axis")) d.fail("axis", "a table turns about an axis through 'origin': give 'origin' too");
+        std::ifstream in(caseDir / file_);
+        if (!std::filesystem::is_regular_file(caseDir / file_) || !in)
+            d.fail("file", fmt::format("cannot read the table '{}'", file_));
+        std::string columns = dimension == 2 ? "t, x, y" : "t, x, y, z";
+        if (rotates_) columns += ", angle";
+        const TimeTable table = readTimeTable(in, file_, columns, static_cast<std::size_t>(dimension + 1 + rotates_));
+        rows_ = table.times.size();
+        for (std::size_t c = 0; c < table.rows.front().size(); ++c) {
+            std::vector<double> column;
+            for (const auto& row : table.rows) column.push_back(row[c]);
+            splines_.emplace_back(table.times, column);
+        }
+    }
+    RigidPose at(double t) const override {
+        RigidPose pose;
+        pose.origin = origin_;
+        for (int k = 0; k < dimension_; ++k) {
+            const auto [y, dy, d2y] = splines_[static_cast<std::size_t>(k)].at(t);
+            pose.displacement[k] = y, pose.velocity[k] = dy, pose.acceleration[k] = d2y;
+        }
+        if (rotates_) {
+            const auto [angle, rate, d2] = splines_.back().at(t);
+            pose.rotation = Eigen::AngleAxisd(angle * pi / 180, axis_).toRotationMatrix();
+            pose.omega = rate * pi / 180 * axis_;
+            pose.alpha = d2 * pi / 180 * axis_;
+        }
+        return pose;
+    }
+    std::string describe() const override {
+        return fmt::format("table {} ({} rows{}), clamped cubic splines", file_, rows_,
+                           rotates_ ? fmt::format(", turning about {} axis {}", text(origin_, dimension_), text(axis_, 3)) : "");
+    }
+
+private:
+    int dimension_;
+    std::string file_;
+    bool rotates_;
+    Vec3 origin_ = Vec3::Zero(), axis_ = Vec3::UnitZ();
+    std::size_t rows_ = 0;
+    std::vector<ClampedSpline> splines_;
+};
+
 // Motions applied one after another (a gear turning on its axis, then carried by a moving carrier). Each pose
 // is the map x = R X + b; the composite of the inner (first) and the outer is R = R_o R_i, b = R_o b_i + b_o,
 // with omega = omega_o + R_o omega_i and the rates of b by the product rule.
 class MultiMotion : public RigidMotion {
 public:
-    MultiMotion(const Dict& d, int dimension) {
+    MultiMotion(const Dict& d, int dimension, const std::filesystem::path& caseDir) {
         for (const Dict& m : d.list("motions")) {
             if (m.has("type") && m.get<std::string>("type") == "multiMotion") m.fail("type", "a multiMotion cannot hold another");
-            motions_.push_back(readMotion(m, dimension));
+            motions_.push_back(readMotion(m, dimension, caseDir));
         }
         if (motions_.empty()) d.fail("motions", "give at least one motion");
     }
@@ -225,12 +322,16 @@ double Ramp::integral(double t) const {
     return 0.5 * t - 0.5 * time / pi * std::sin(pi * t / time);
 }
 
-std::unique_ptr<RigidMotion> readMotion(const Dict& d, int dimension) {
+std::unique_ptr<RigidMotion> readMotion(const Dict& d, int dimension, const std::filesystem::path& caseDir) {
     const std::string type =
-        d.choice("type", {"linear", "rotating", "oscillatingLinear", "oscillatingRotating", "multiMotion"});
+        d.choice("type", {"linear", "rotating", "oscillatingLinear", "oscillatingRotating", "table", "multiMotion"});
     if (type == "multiMotion") {
         d.allowOnly({"type", "motions"});
-        return std::make_unique<MultiMotion>(d, dimension);
+        return std::make_unique<MultiMotion>(d, dimension, caseDir);
+    }
+    if (type == "table") {
+        d.allowOnly({"type", "file", "origin", "axis"});
+        return std::make_unique<Table>(d, dimension, caseDir);
     }
     if (type == "linear") {
         d.allowOnly({"type", "velocity", "rampTime"});

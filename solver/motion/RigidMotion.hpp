@@ -11,6 +11,7 @@
 
 #include <Eigen/Geometry>
 
+#include <filesystem>
 #include <memory>
 #include <string>
 
@@ -54,9 +55,10 @@ public:
     virtual std::string describe() const = 0;   // for the log
 };
 
-// Reads a `motion` dictionary of a wall body: type linear, rotating, oscillatingLinear, oscillatingRotating, or
-// multiMotion, a list `motions` of these applied in order (the first moves the body, the next moves the result).
-// Every error (an unknown type, a zero axis, a period that is not positive) is one file:line: key line.
-std::unique_ptr<RigidMotion> readMotion(const Dict& motion, int dimension);
+// Reads a `motion` dictionary of a wall body: type linear, rotating, oscillatingLinear, oscillatingRotating,
+// table (a file relative to `caseDir`), or multiMotion, a list `motions` of these applied in order (the first moves
+// the body, the next moves the result). Every error (an unknown type, a zero axis, a period that is not positive,
+// times that do not increase) is one file:line line.
+std::unique_ptr<RigidMotion> readMotion(const Dict& motion, int dimension, const std::filesystem::path& caseDir = ".");
 
 } // namespace sluice

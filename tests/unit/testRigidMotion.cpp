@@ -1,7 +1,7 @@
 // The prescribed motions of wall bodies against their formulas: each motion's velocity and acceleration are the
 // time derivatives of its positions (central differences, whose error is O(h^2): 1e-6 relative at h = 1e-4 s),
 // with and without a ramp; closed-form poses (a quarter turn, the amplitude at a quarter period, the angle after
-// a ramp); the moving body in the solver, whose particles follow the motion rigidly; and the errors of a motion
+// a ramp); a table's splines through their rows; the moving body in the solver, whose particles follow the motion rigidly; and the errors of a motion
 // entry, one file:line: key line each.
 #include "core/Simulation.hpp"
 #include "motion/RigidMotion.hpp"
@@ -9,7 +9,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <numbers>
+#include <unistd.h>
 
 using namespace sluice;
 
@@ -81,6 +84,38 @@ TEST(RigidMotion, ComposedMotionsAreRigidWithTheirDerivatives) {
     EXPECT_NEAR(x.y(), 3.0, 1e-15);
 }
 
+namespace {
+
+// A case directory holding constant/motion.csv.
+std::filesystem::path tableCase(const std::string& rows) {
+    const auto dir = std::filesystem::temp_directory_path() / ("sluiceMotionTable." + std::to_string(::getpid()));
+    std::filesystem::create_directories(dir / "constant");
+    std::ofstream(dir / "constant/motion.csv") << rows;
+    return dir;
+}
+
+} // namespace
+
+TEST(RigidMotion, TableIsASmoothInterpolationThroughItsRows) {
+    const std::string rows = "t, x, y, z, angle\n0, 0, 0, 0, 0\n0.3, 0.02, 0.01, 0, 3\n0.7, 0.05, -0.01, 0.01, 8\n"
+                             "1.0, 0.04, 0, 0.02, 10\n1.6, -0.01, 0.02, 0, 4\n2.0, 0, 0, 0, 0\n";
+    const auto dir = tableCase(rows);
+    const auto m = readMotion(Dict::parse("{ type: table, file: constant/motion.csv, origin: [0.1, 0, 0], axis: [0, 1, 1] }",
+                                          "constant/physicalProperties"), 3, dir);
+    expectRatesAreDerivatives(*m);   // velocity and acceleration continuous: C2 splines inside the table
+    // Through every row: the displacement and the angle of the rows.
+    const RigidPose row = m->at(0.7);
+    EXPECT_NEAR((row.displacement - Vec3(0.05, -0.01, 0.01)).norm(), 0.0, 1e-15);
+    EXPECT_NEAR(Eigen::AngleAxisd(row.rotation).angle(), 8 * pi / 180, 1e-14);
+    // Held after the last row (and before the first), joined with zero rate.
+    for (double t : {2.0, 3.5, -1.0}) {
+        EXPECT_NEAR(m->at(t).displacement.norm(), 0.0, 1e-15) << t;
+        EXPECT_NEAR(m->at(t).velocity.norm() + m->at(t).omega.norm(), 0.0, 1e-15) << t;
+    }
+    EXPECT_NEAR(m->at(2.0 - 1e-7).velocity.norm(), 0.0, 1e-6);
+    std::filesystem::remove_all(dir);
+}
+
 TEST(RigidMotion, ClosedFormPoses) {
     // A quarter turn about z in one second: (1, 0) goes to (0, 1), at speed omega r, accelerated towards the axis.
     const auto turn = motion("{ type: rotating, origin: [0, 0], omega: 1.5707963267948966 }", 2);
@@ -108,7 +143,25 @@ TEST(RigidMotion, ClosedFormPoses) {
 TEST(RigidMotion, EntryErrorsNameFileLineAndKey) {
     EXPECT_EQ(errorOf("{ type: spinning }"),
               "constant/physicalProperties:1: key 'type': unknown type 'spinning'; valid types: linear, rotating, "
-              "oscillatingLinear, oscillatingRotating, multiMotion");
+              "oscillatingLinear, oscillatingRotating, table, multiMotion");
+    const auto dir = tableCase("0, 0, 0, 0\n0.5, 0.1, 0, 0\n0.5, 0.2, 0, 0\n");
+    auto tableError = [&](const std::string& entry) {
+        try {
+            readMotion(Dict::parse(entry, "constant/physicalProperties"), 3, dir);
+        } catch (const CaseError& e) {
+            return std::string(e.what());
+        }
+        return std::string("no error");
+    };
+    EXPECT_EQ(tableError("{ type: table, file: constant/motion.csv }"),
+              "constant/motion.csv:3: the times must increase: t = 0.5 after t = 0.5");
+    EXPECT_EQ(tableError("{ type: table, file: constant/motion.csv, origin: [0, 0, 0], axis: [0, 0, 1] }"),
+              "constant/motion.csv:1: expected 5 numbers (t, x, y, z, angle), got 4");
+    EXPECT_EQ(tableError("{ type: table, file: constant/none.csv }"),
+              "constant/physicalProperties:1: key 'file': cannot read the table 'constant/none.csv'");
+    EXPECT_EQ(tableError("{ type: table, file: constant/motion.csv, axis: [0, 0, 1] }"),
+              "constant/physicalProperties:1: key 'axis': a table turns about an axis through 'origin': give 'origin' too");
+    std::filesystem::remove_all(dir);
     EXPECT_EQ(errorOf("{ type: multiMotion, motions: [ { type: multiMotion, motions: [] } ] }"),
               "constant/physicalProperties:1: key 'motions[0].type': a multiMotion cannot hold another");
     EXPECT_EQ(errorOf("{ type: rotating, origin: [0, 0, 0], axis: [0, 0, 0], omega: 1 }"),
