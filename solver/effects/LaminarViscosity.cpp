@@ -41,9 +41,8 @@ public:
                     const std::uint32_t j = n.j;
                     if (n.wall && !noSlip_[P.material[j]]) return;
                     const double r = n.d.norm();
-                    // A no-slip wall's mirrored velocity 2 v_w - v_i (WallModel) makes v_iw twice v_i - v_w.
-                    const Vec<D> vij = n.wall ? Vec<D>(2.0 * (P.vel[i] - P.vel[j])) : Vec<D>(P.vel[i] - P.vel[j]);
-                    sum += (P.mass[j] / P.rho[j] * W.dW(r) / (r + eps)) * vij;
+                    if (n.wall) sum += noSlipViscousSummand(P, i, j, r, W.dW(r), eps);
+                    else sum += (P.mass[j] / P.rho[j] * W.dW(r) / (r + eps)) * Vec<D>(P.vel[i] - P.vel[j]);
                 });
                 acc[i] += 2.0 * mu_[static_cast<std::size_t>(P.material[i])] / P.rho[i] * sum;
             }

@@ -61,6 +61,14 @@ template <int D, class Fluids = FluidStates> struct WallModel {
     }
 };
 
+// No-slip wall particle w's part of fluid particle i's viscous sum (Morris et al. 1997,
+// dv_i/dt += 2 mu_i / rho_i sum_j V_j v_ij W'(r) / (r + eps)): the mirrored velocity 2 v_w - v_i makes v_iw twice
+// v_i - v_w. LaminarViscosity applies it, and forces reports its reaction.
+template <int D>
+inline Vec<D> noSlipViscousSummand(const Particles<D>& P, std::size_t i, std::size_t w, double r, double dW, double eps) {
+    return (P.mass[w] / P.rho[w] * dW / (r + eps)) * Vec<D>(2.0 * (P.vel[i] - P.vel[w]));
+}
+
 // n_i = -sum_w grad_i W_iw / |sum_w grad_i W_iw| over the wall neighbours: the wall's normal into the fluid as
 // particle i sees it (along a flat wall the normal exactly, in a corner the bisector). Zero without walls near.
 template <int D>

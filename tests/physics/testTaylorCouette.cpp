@@ -11,8 +11,12 @@
 #include <fmt/format.h>
 
 #include <cmath>
+#include <fstream>
 #include <iostream>
 #include <map>
+#include <numbers>
+#include <sstream>
+#include <vector>
 
 using namespace sluice;
 
@@ -21,7 +25,23 @@ namespace {
 struct Profile {
     double worst = 0, worstR = 0;   // the largest |u_theta - exact| / (omega R1), and where
     int rings = 0;
+    double innerTorque = 0, outerTorque = 0;   // Mz of the fluid on each cylinder, mean over the last second
 };
+
+// The mean of column `column` of postProcessing/<name>/0/forces.csv over the rows with t >= from.
+double meanOf(const cases::TestCase& c, const std::string& name, std::size_t column, double from) {
+    std::ifstream in(c.dir() / "postProcessing" / name / "0" / "forces.csv");
+    double sum = 0;
+    int n = 0;
+    for (std::string line; std::getline(in, line);) {
+        if (line.empty() || line[0] == '#' || line[0] == 't') continue;
+        std::vector<double> row;
+        std::stringstream cells(line);
+        for (std::string cell; std::getline(cells, cell, ',');) row.push_back(std::stod(cell));
+        if (row.size() > column && row[0] >= from - 1e-9) sum += row[column], ++n;
+    }
+    return n ? sum / n : std::nan("");
+}
 
 Profile taylorCouette(int cellsAcrossGap) {
     const double R1 = 1, R2 = 2, omega = 1, nu = 0.1, dx = (R2 - R1) / cellsAcrossGap, end = 6;
@@ -40,6 +60,8 @@ Profile taylorCouette(int cellsAcrossGap) {
                                  "timeStepping: { scheme: dualCriteria }\n");
     c.set("system/controlDict", "endTime", fmt::format("{}", end));
     c.set("system/controlDict", "writeInterval", "0.25");
+    c.append("system/controlDict", "functions:\n  inner: { type: forces, body: inner, CofR: [0, 0], interval: 0.05 }\n"
+                                   "  outer: { type: forces, body: outer, CofR: [0, 0], interval: 0.05 }\n");
     c.generate<2>();
     EXPECT_EQ(c.run(), 0) << c.log();
 
@@ -58,6 +80,8 @@ Profile taylorCouette(int cellsAcrossGap) {
     }
     const double A = -omega * R1 * R1 / (R2 * R2 - R1 * R1), B = omega * R1 * R1 * R2 * R2 / (R2 * R2 - R1 * R1);
     Profile p;
+    p.innerTorque = meanOf(c, "inner", 3, end - 1);
+    p.outerTorque = meanOf(c, "outer", 3, end - 1);
     for (const auto& [k, sum] : rings) {
         if (k < 0 || k >= cellsAcrossGap) continue;
         const double r = R1 + (static_cast<double>(k) + 0.5) * dx, exact = A * r + B / r;
@@ -76,9 +100,13 @@ Profile taylorCouette(int cellsAcrossGap) {
 // staircases; see issue 15's note.
 TEST(TaylorCouette, RotatingInnerCylinderProfileConvergesToTheCouetteSolution) {
     const Profile coarse = taylorCouette(16), fine = taylorCouette(32);
+    // The torque per metre of depth, 4 pi mu omega R1^2 R2^2 / (R2^2 - R1^2), against the forces function's moment
+    // on each cylinder: report only, while the profile misses the 2 % bound next to the inner cylinder.
+    const double torque = 4 * std::numbers::pi * 1000 * 0.1 * 1 * 1 * 4 / 3.0;
     for (const auto& [n, p] : {std::pair{16, coarse}, std::pair{32, fine}})
-        std::cout << fmt::format("(R2 - R1) / dx = {}: largest |u_theta - exact| / (omega R1) = {:.4f} at r = {:.3f}\n",
-                                 n, p.worst, p.worstR);
+        std::cout << fmt::format("(R2 - R1) / dx = {}: largest |u_theta - exact| / (omega R1) = {:.4f} at r = {:.3f}; "
+                                 "torque on the inner cylinder {:.1f}, on the outer {:.1f} N m/m, exact -+{:.1f} "
+                                 "(report only)\n", n, p.worst, p.worstR, p.innerTorque, p.outerTorque, torque);
     EXPECT_GE(coarse.rings, 15);
     EXPECT_GE(fine.rings, 31);
     EXPECT_LT(fine.worst, 0.5 * coarse.worst) << "the error must fall at least as dx";

@@ -166,7 +166,7 @@ TEST_F(Functions, ForcesAreTheReactionToTheMomentumEquationsWallTerms) {
     for (const char* body : {"bottom", "left", "right"}) {
         sample(body, fmt::format("{{ type: forces, body: {}, CofR: [0.5, 0], interval: 0.1 }}", body), P);
         const auto row = lastRow(body, "forces.csv");
-        ASSERT_EQ(row.size(), 4u);
+        ASSERT_EQ(row.size(), 10u);   // total, pressure, viscous (zero: no viscosity here)
         total += Vec<2>(row[1], row[2]);
         moment += row[3];
     }
@@ -189,6 +189,36 @@ TEST_F(Functions, ForcesAreTheReactionToTheMomentumEquationsWallTerms) {
     EXPECT_NEAR(total.x(), expected.x(), 3 * 5e-9 * expected.norm());
     EXPECT_NEAR(total.y(), expected.y(), 3 * 5e-9 * expected.norm());
     EXPECT_TRUE(std::isfinite(moment));
+}
+
+// The viscous part is the reaction to the no-slip wall term of the laminar viscosity: summed over all bodies it is
+// -sum_i m_i a_visc,i with a_visc from the solver's own effect (fluid-fluid pairs cancel, m_i V_j / rho_i being
+// symmetric), and the total is the pressure part plus it.
+TEST_F(Functions, ViscousForcesAreTheReactionToTheViscousWallTerm) {
+    setup_.physics.fluids[0].nu = 1e-3;
+    const auto eos = setup_.physics.fluids[0].equationOfState();
+    auto P = hydrostaticTank(1.0, 0.5, eos);
+    for (std::size_t i = 0; i < P.nFluid; ++i) P.vel[i] = {0.05 * std::sin(7 * P.pos[i].y()), 0.03 * P.pos[i].x()};
+    Vec<2> viscous = Vec<2>::Zero();
+    for (const char* body : {"bottom", "left", "right"}) {
+        sample(body, fmt::format("{{ type: forces, body: {}, interval: 0.1 }}", body), P);
+        const auto row = lastRow(body, "forces.csv");
+        ASSERT_EQ(row.size(), 10u);
+        for (int k = 1; k <= 3; ++k) EXPECT_NEAR(row[k], row[k + 3] + row[k + 6], 1e-8 * std::abs(row[k]) + 1e-12);
+        viscous += Vec<2>(row[7], row[8]);
+    }
+    Simulation<2> sim(setup_, P, boxAround(P, caseKernel(setup_, 2).support()), 0.0, 0);
+    sim.refreshNeighbours();
+    for (auto& a : sim.priorAcceleration()) a.setZero();
+    for (const auto& e : sim.effects())
+        if (e->name() == "laminarViscosity") e->addViscousForce(sim, {0.0, 0.0});
+    Vec<2> expected = Vec<2>::Zero();
+    const auto& Q = sim.particles();
+    for (std::size_t i = 0; i < Q.nFluid; ++i) expected -= Q.mass[i] * sim.priorAcceleration()[i];
+    ASSERT_GT(expected.norm(), 0.0);
+    // To the CSV's 9 significant digits, three bodies.
+    EXPECT_NEAR(viscous.x(), expected.x(), 3 * 5e-9 * expected.norm());
+    EXPECT_NEAR(viscous.y(), expected.y(), 3 * 5e-9 * expected.norm());
 }
 
 // On the bottom alone of still water the force is the hydrostatic pressure rho0 g H over the width L.
