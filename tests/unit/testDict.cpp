@@ -383,7 +383,7 @@ TEST_F(CaseDirectory, ControlDictErrors) {
               "stopAt, endTime, deltaT, writeControl, writeInterval, purgeWrite, writeFormat, writePrecision, "
               "runTimeModifiable, logInterval, maxDensityError, functions");
     EXPECT_EQ(controlError("endTime: 1\nwriteInterval: 0.1\nfunctions:\n  P1: { type: probe }\n"),
-              "system/controlDict:4: key 'functions.P1.type': unknown type 'probe'; valid types: energy, forces, probes, "
+              "system/controlDict:4: key 'functions.P1.type': unknown type 'probe'; valid types: bodyMotion, energy, forces, probes, "
               "sampleGrid, surgeFront, waterHeight");
 }
 

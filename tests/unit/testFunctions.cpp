@@ -424,6 +424,6 @@ TEST_F(Functions, EntryErrorsNameFileLineAndKey) {
     EXPECT_EQ(errorOf("{ type: sampleGrid, min: [0, 0], max: [1, 1], cells: [10, 2.5], interval: 1 }"),
               "system/controlDict:1: key 'cells': expected whole numbers of cells from 1 to 1e6, got 2.5");
     EXPECT_EQ(errorOf("{ type: probe, interval: 1 }"),
-              "system/controlDict:1: key 'type': unknown type 'probe'; valid types: energy, forces, probes, "
+              "system/controlDict:1: key 'type': unknown type 'probe'; valid types: bodyMotion, energy, forces, probes, "
               "sampleGrid, surgeFront, waterHeight");
 }

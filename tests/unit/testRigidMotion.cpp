@@ -4,6 +4,7 @@
 // a ramp); a table's splines through their rows; the moving body in the solver, whose particles follow the motion rigidly; and the errors of a motion
 // entry, one file:line: key line each.
 #include "core/Simulation.hpp"
+#include "functions/FunctionObject.hpp"
 #include "motion/RigidMotion.hpp"
 
 #include <gtest/gtest.h>
@@ -12,6 +13,7 @@
 #include <filesystem>
 #include <fstream>
 #include <numbers>
+#include <sstream>
 #include <unistd.h>
 
 using namespace sluice;
@@ -261,4 +263,43 @@ TEST(BodyMotion, AWallMovesByItsMotionOrSlidesByItsVelocityNotBoth) {
         EXPECT_STREQ(e.what(), "constant/physicalProperties:3: key 'walls.lid.velocity': a moving wall's velocity comes "
                                "from its motion: give 'motion' or 'velocity', not both");
     }
+}
+
+// The bodyMotion function reports the plate's centroid from its particles and its turn and rates from the motion.
+TEST(BodyMotion, ReportGivesTheBodysPoseAndRates) {
+    const double dx = 0.02;
+    const CaseSetup setup = rotatingPlateCase(dx);
+    Particles<2> P;
+    P.layOut(1, 3);
+    P.pos = {Vec<2>(0.1, 0.1), Vec<2>(0.5, 0.5), Vec<2>(0.5, 0.52), Vec<2>(0.5, 0.54)};
+    P.material = {0, 1, 1, 1};
+    for (std::size_t i = 0; i < P.size(); ++i) P.rho[i] = 1000, P.mass[i] = 1000 * dx * dx;
+    const auto dir = std::filesystem::temp_directory_path() / ("sluiceBodyMotionReport." + std::to_string(::getpid()));
+    std::filesystem::create_directories(dir);
+    const Dict entry = Dict::parse("{ type: bodyMotion, body: plate, interval: 0.1 }", "system/controlDict");
+    auto f = makeFunction<2>(entry, {"plate", dir, "0", &setup});
+    const Kernel kernel = caseKernel(setup, 2);
+    Box<2> grid;
+    grid.lo = Vec<2>(0, 0);
+    grid.hi = Vec<2>(1, 1);
+    const double t = 0.3;   // past the ramp (0.02 s): turned by omega (t - T/2) = 10 x 0.29 rad
+    f->execute(Snapshot<2>(t, P, kernel, grid, setup));
+    std::ifstream in(dir / "postProcessing/plate/0/bodyMotion.csv");
+    std::string line, last;
+    while (std::getline(in, line))
+        if (!line.empty() && line[0] != '#' && line[0] != 't') last = line;
+    std::vector<double> row;
+    std::stringstream cells(last);
+    for (std::string cell; std::getline(cells, cell, ',');) row.push_back(std::stod(cell));
+    ASSERT_EQ(row.size(), 7u) << last;
+    EXPECT_NEAR(row[1], 0.5, 1e-12);
+    EXPECT_NEAR(row[2], 0.52, 1e-12);
+    EXPECT_NEAR(row[3], std::remainder(10 * (t - 0.01), 2 * pi) * 180 / pi, 1e-6);
+    EXPECT_NEAR(row[4], -10 * 0.02, 1e-9);   // omega x (centroid - origin): (0, 0.02) turning at 10 rad/s
+    EXPECT_NEAR(row[5], 0.0, 1e-9);
+    EXPECT_NEAR(row[6], 10.0, 1e-9);
+    std::filesystem::remove_all(dir);
+    EXPECT_THROW(makeFunction<2>(Dict::parse("{ type: bodyMotion, body: box, interval: 0.1 }", "system/controlDict"),
+                                 {"box", dir, "0", &setup}),
+                 CaseError);
 }
