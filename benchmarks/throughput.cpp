@@ -64,7 +64,7 @@ int main(int argc, char** argv) {
         auto loaded = [&] {
             try {
                 const auto generated = generateParticles<2>(dir);
-                writeTimeDirectory<2>(dir, "0", {{0.0, 0, 0.0, generated.dx}, generated.particles, std::nullopt});
+                writeTimeDirectory<2>(dir, "0", {{0.0, 0, 0.0, generated.dx}, generated.particles, std::nullopt, {}});
                 std::ostringstream warnings;
                 auto c = loadCase<2>(dir, ControlDict::read(dir), CaseSetup::read(dir), "0", warnings);
                 fs::remove_all(dir);

@@ -10,8 +10,10 @@ add_library(sluice SHARED
   core/Simulation.cpp
   ${EFFECTS}
   ${FUNCTIONS}
+  io/BodyStates.cpp
   io/TimeDirectory.cpp
   io/TimeSelection.cpp
+  motion/RigidBodyDynamics.cpp
   motion/RigidMotion.cpp
   neighbours/NeighbourSearch.cpp
   time/RunTime.cpp

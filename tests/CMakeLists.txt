@@ -10,6 +10,7 @@ add_executable(unitTests
   unit/testParticleCollisions.cpp
   unit/testWallFriction.cpp
   unit/testRigidMotion.cpp
+  unit/testFloatingBodies.cpp
   unit/testDict.cpp
   unit/testTimeDirectory.cpp
   unit/testParticleGenerator.cpp

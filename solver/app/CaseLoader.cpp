@@ -116,7 +116,7 @@ LoadedCase<D> loadCase(const fs::path& caseDir, const ControlDict& control, cons
     checkParticles(setup, start.particles, startName, log);
     try {
         c.simulation = std::make_unique<Simulation<D>>(setup, std::move(start.particles), grid, start.info.time,
-                                                       start.info.step);
+                                                       start.info.step, std::move(start.bodies));
     } catch (const std::invalid_argument& e) {   // a grid the neighbour search cannot build
         throw CaseError(fmt::format("constant/physicalProperties: key 'domain': {}", e.what()));
     }

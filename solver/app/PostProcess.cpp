@@ -50,7 +50,7 @@ int run(const fs::path& caseDir, const std::string& name, const Dict& entry, con
     for (const auto& [time, timeName] : times) {
         const CaseTime<D> t = readCaseTime<D>(caseDir, setup, timeName);
         const Kernel kernel = caseKernel(t.setup, D);
-        const Snapshot<D> snapshot(t.state.info.time, t.state.particles, kernel, t.grid, t.setup);
+        const Snapshot<D> snapshot(t.state.info.time, t.state.particles, kernel, t.grid, t.setup, t.state.bodies);
         function->execute(snapshot);
         fmt::print(log, "Time = {}\n", timeName);
     }

@@ -53,7 +53,7 @@ void requestStop(int signal) { stopSignal.store(signal); }
 template <int D>
 TimeLoop<D>::TimeLoop(const fs::path& caseDir, const ControlDict& control, LoadedCase<D>& loaded, std::ostream& log) :
     caseDir_(caseDir), case_(loaded), sim_(*loaded.simulation), runTime_(caseDir, control, sim_.time(), sim_.step()),
-    log_(log), writtenTime_(sim_.time()), lastGood_{info(sim_), {}, sim_.grid()}, wallStart_(Clock::now()),
+    log_(log), writtenTime_(sim_.time()), lastGood_{info(sim_), {}, sim_.grid(), {}}, wallStart_(Clock::now()),
     lastLog_(wallStart_), t0_(sim_.time()), acoustic0_(sim_.statistics().acousticSteps) {}
 
 template <int D> int TimeLoop<D>::run() {
@@ -62,7 +62,7 @@ template <int D> int TimeLoop<D>::run() {
     log_.flush();
     wallStart_ = lastLog_ = Clock::now();
     while (!runTime_.finished(sim_.time())) {
-        if (sim_.step() % lastGoodEvery == 0) lastGood_ = {info(sim_), sim_.particles(), sim_.grid()};
+        if (sim_.step() % lastGoodEvery == 0) lastGood_ = {info(sim_), sim_.particles(), sim_.grid(), sim_.bodies()};
         sim_.advance(runTime_.nextStop());
         if (const std::string failure = failedCheck(sim_, runTime_.control()); !failure.empty())
             return stopOnFailedCheck(failure);
@@ -90,7 +90,7 @@ template <int D> int TimeLoop<D>::run() {
 // Every function samples one snapshot of the solver's own state: the searches it needs are built once.
 template <int D> void TimeLoop<D>::sample() {
     if (case_.functions.empty()) return;
-    const Snapshot<D> snapshot(sim_.time(), sim_.particles(), sim_.kernel(), sim_.grid(), sim_.setup());
+    const Snapshot<D> snapshot(sim_.time(), sim_.particles(), sim_.kernel(), sim_.grid(), sim_.setup(), sim_.bodies());
     for (auto& f : case_.functions) f->execute(snapshot);
 }
 
@@ -119,7 +119,7 @@ template <int D> std::string TimeLoop<D>::write(const TimeState<D>& state) {
     return name;
 }
 
-template <int D> void TimeLoop<D>::writeCurrent() { write({info(sim_), sim_.particles(), sim_.grid()}); }
+template <int D> void TimeLoop<D>::writeCurrent() { write({info(sim_), sim_.particles(), sim_.grid(), sim_.bodies()}); }
 
 // A failed check ends the run on the last good time: written, unless a later time is on disk already.
 template <int D> int TimeLoop<D>::stopOnFailedCheck(const std::string& failure) {

@@ -80,16 +80,23 @@ PhysicalProperties::Fluid parseFluid(const Dict& fluid, const std::string& name)
 }
 
 PhysicalProperties::Wall parseWall(const Dict& w, const std::string& name, const PhysicalProperties& pp) {
-    w.allowOnly({"noSlip", "velocity", "friction", "motion"});
+    w.allowOnly({"noSlip", "velocity", "friction", "motion", "floating"});
     PhysicalProperties::Wall wall{name, w.getOr<bool>("noSlip", true)};
     wall.moving = w.has("motion");
-    if (wall.moving && w.has("velocity"))
-        w.fail("velocity", "a moving wall's velocity comes from its motion: give 'motion' or 'velocity', not both");
+    wall.floating = w.has("floating");
+    if (wall.moving && wall.floating)
+        w.fail("floating", "a body either follows its 'motion' or floats: give one of them");
+    if ((wall.moving || wall.floating) && w.has("velocity"))
+        w.fail("velocity", fmt::format("a {} wall's velocity comes from its {}: drop 'velocity'",
+                                       wall.moving ? "moving" : "floating", wall.moving ? "motion" : "dynamics"));
     if (w.has("velocity")) {
         const auto v = w.numbers("velocity", static_cast<std::size_t>(pp.dimension));
         std::copy(v.begin(), v.end(), wall.velocity.begin());
     }
     wall.logLawFriction = w.choiceOr("friction", {"none", "logLaw"}, "none") == "logLaw";
+    if (wall.logLawFriction && wall.floating)
+        w.fail("friction", "a floating body takes the pressure and the laminar viscous force of the fluid; the "
+                           "logLaw wall function does not act on it yet");
     if (wall.logLawFriction) {   // the wall function gives the wall's whole shear stress: the wall slips
         if (w.has("noSlip") && wall.noSlip)
             w.fail("noSlip", "a wall with 'friction: logLaw' slips: the log law gives its shear stress");

@@ -40,6 +40,7 @@ struct PhysicalProperties {
         std::array<double, 3> velocity{0, 0, 0};
         bool logLawFriction = false;   // friction: logLaw, the shear stress of a smooth turbulent wall
         bool moving = false;           // it has a `motion` entry, which the bodyMotion effect reads
+        bool floating = false;         // it has a `floating` entry, which the floatingBodies effect reads
     };
     std::vector<Wall> walls;
     std::array<bool, 3> periodic{false, false, false};

@@ -1,6 +1,9 @@
 #include "core/Simulation.hpp"
 
+#include "case/CaseError.hpp"
+
 #include <Eigen/LU>
+#include <fmt/format.h>
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
@@ -95,18 +98,28 @@ template Box<2> caseGrid<2>(const PhysicalProperties&, const Particles<2>&, doub
 template Box<3> caseGrid<3>(const PhysicalProperties&, const Particles<3>&, double);
 
 template <int D>
-Simulation<D>::Simulation(const CaseSetup& setup, Particles<D> particles, const Box<D>& grid, double time, long step) :
+Simulation<D>::Simulation(const CaseSetup& setup, Particles<D> particles, const Box<D>& grid, double time, long step,
+                          std::vector<RigidBodyState> bodies) :
     setup_(setup), particles_(std::move(particles)), grid_(grid),
     kernel_(caseKernel(setup, D)),
     eos_(setup.physics.equationsOfState()),
     // Frozen geometry is exact for the whole advection step; updated geometry needs a skin that the particles
     // cannot cross within a step (dual criteria: |v| dt_ad <= 0.25 h, checked after every sub-step).
     neighbours_(grid, kernel_.support() + (setup.schemes.geometry == GeometryMode::updated ? 0.5 * kernel_.h() : 0.0)),
-    effects_(buildEffects<D>(setup)), time_(time), step_(step) {
+    effects_(buildEffects<D>(setup)), time_(time), step_(step), bodies_(std::move(bodies)) {
     skin_ = neighbours_.cutoff() - kernel_.support();
     accPrior_.assign(particles_.nFluid, Vec<D>::Zero());
     for (int k = 0; k < D; ++k) gravity_[k] = setup.physics.gravity[k];
     for (auto& e : effects_) e->initialise(*this);
+    bodyOfWall_.assign(setup_.physics.walls.size(), -1);
+    for (std::size_t b = 0; b < bodies_.size(); ++b) {
+        const int wall = setup_.physics.wallIndex(bodies_[b].name);
+        if (wall < 0 || !setup_.physics.walls[static_cast<std::size_t>(wall)].floating)
+            throw CaseError(fmt::format("constant/physicalProperties: the start time holds the state of body '{}', "
+                                        "which is not a floating wall of the case", bodies_[b].name));
+        bodyOfWall_[static_cast<std::size_t>(wall)] = static_cast<int>(b);
+    }
+    bodyLoads_.resize(bodies_.size());
     updateWallSpeed();
     updateFromDensity();
     watch([](std::size_t) {});
@@ -184,7 +197,59 @@ template <int D> void Simulation<D>::refreshNeighbours() {
         neighbours_.sortByCell(P);
         updateFromDensity();
     }
+    buildNeighbourLists();
+}
+
+template <int D> void Simulation<D>::buildNeighbourLists() {
+    const auto& P = particles_;
     neighbours_.build(P);
+    if (bodies_.empty()) return;
+    nearBodies_.clear();
+    for (std::size_t i = 0; i < P.nFluid; ++i) {
+        bool near = false;
+        neighbours_.forEachNeighbour(i, P.pos, Row::walls, [&](const Neighbour<D>& n) {
+            near = near || bodyOfWall_[static_cast<std::size_t>(P.material[n.j])] >= 0;
+        });
+        if (near) nearBodies_.push_back(static_cast<std::uint32_t>(i));
+    }
+}
+
+// The reaction to the wall terms of the momentum pass on each floating body: the same pair pressures from the
+// same geometry, so that fluid and bodies exchange momentum exactly (to round-off).
+template <int D>
+template <class Fluids, class Scheme, class Geometry>
+void Simulation<D>::takeBodyLoads(const PairInputs<D, Fluids>& in, const Scheme& scheme, const Geometry& geometry) {
+    using Loads = std::vector<BodyLoad>;
+    const auto& P = particles_;
+    const auto& ns = neighbours_;
+    const std::uint32_t* list = ns.neighbours();
+    // Deterministic: the same sums, to the last digit, whatever the number of threads.
+    bodyLoads_ = tbb::parallel_deterministic_reduce(
+        tbb::blocked_range<std::size_t>(0, nearBodies_.size(), 64), Loads(bodies_.size()),
+        [&](const auto& r, Loads loads) {
+            for (std::size_t q = r.begin(); q != r.end(); ++q) {
+                const std::size_t i = nearBodies_[q];
+                const PairState L{P.rho[i], P.p[i], in.eos.of(i).soundSpeed(P.rho[i])};
+                for (std::size_t k = ns.wallBegin(i), end = ns.rowEnd(i); k < end; ++k) {
+                    const std::uint32_t w = list[k];
+                    const int b = bodyOfWall_[static_cast<std::size_t>(P.material[w])];
+                    if (b < 0) continue;
+                    const auto& g = geometry(i, k, w);
+                    const Vec<D> onFluid = (P.mass[i] / L.rho * in.volume[w] * in.wall.pairPressure(scheme, i, w, L, P.vel[i], g) * g.dW) * g.e;
+                    Eigen::Vector3d f = Eigen::Vector3d::Zero(), arm = Eigen::Vector3d::Zero();
+                    f.template head<D>() = -onFluid;
+                    arm.template head<D>() = P.pos[w];
+                    BodyLoad& load = loads[static_cast<std::size_t>(b)];
+                    load.force += f;
+                    load.moment += (arm - bodies_[static_cast<std::size_t>(b)].centre).cross(f);
+                }
+            }
+            return loads;
+        },
+        [](Loads a, const Loads& b) {
+            for (std::size_t k = 0; k < a.size(); ++k) a[k].force += b[k].force, a[k].moment += b[k].moment;
+            return a;
+        });
 }
 
 template <int D> void Simulation<D>::freezeGeometry() {
@@ -298,6 +363,10 @@ void Simulation<D>::acousticStep(double dt, const Geometry& geometry, const Flui
     });
     auto passes = [&](const auto& scheme) {
         forEach(n, [&](std::size_t i) { P.acc[i] = momentum(in, scheme, geometry, i); });
+        if (!bodies_.empty()) {
+            takeBodyLoads(in, scheme, geometry);
+            for (auto& e : effects_) e->respondToFluid(*this, dt);
+        }
         forEach(n, [&](std::size_t i) {
             P.vel[i] += dt * P.acc[i];
             P.pos[i] += 0.5 * dt * P.vel[i];
@@ -319,7 +388,7 @@ void Simulation<D>::acousticStep(double dt, const Geometry& geometry, const Flui
     if (setup_.schemes.geometry == GeometryMode::updated) {
         const auto [moved, ok] = maxOf(P.size(), [&](std::size_t i) { return (P.pos[i] - posAtBuild_[i]).norm(); });
         if (ok && moved > 0.5 * skin_) {
-            neighbours_.build(P);
+            buildNeighbourLists();
             posAtBuild_ = P.pos;
         }
     }

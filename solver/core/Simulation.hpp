@@ -4,6 +4,7 @@
 // is an Effect, built only when the case calls for it.
 #include "case/CaseFiles.hpp"
 #include "core/Particles.hpp"
+#include "core/RigidBody.hpp"
 #include "effects/Effect.hpp"
 #include "eos/EquationOfState.hpp"
 #include "interaction/PairPasses.hpp"
@@ -31,6 +32,11 @@ struct StepStatistics {
     double closestPair = std::numeric_limits<double>::infinity();   // m, over the starts of all advection steps
 };
 
+// The fluid's pressure force on a floating body and its moment about the body's centre, over one momentum pass.
+struct BodyLoad {
+    Eigen::Vector3d force = Eigen::Vector3d::Zero(), moment = Eigen::Vector3d::Zero();
+};
+
 // The kernel of a case: its type and h = hOverDx dx, with the lattice gradient correction when enabled.
 Kernel caseKernel(const CaseSetup& setup, int dimension);
 
@@ -40,7 +46,8 @@ template <int D> Box<D> caseGrid(const PhysicalProperties& physics, const Partic
 
 template <int D> class Simulation {
 public:
-    Simulation(const CaseSetup& setup, Particles<D> particles, const Box<D>& grid, double time, long step);
+    Simulation(const CaseSetup& setup, Particles<D> particles, const Box<D>& grid, double time, long step,
+               std::vector<RigidBodyState> bodies = {});
 
     // One advection step, ending no later than `tStop`.
     void advance(double tStop);
@@ -54,6 +61,9 @@ public:
     const Particles<D>& particles() const { return particles_; }
     const Box<D>& grid() const { return grid_; }
     const std::vector<std::unique_ptr<Effect<D>>>& effects() const { return effects_; }
+    // The floating bodies: part of the state, as the particles are. The floating effect adds each body when it
+    // is first built and moves it; a written time keeps them.
+    const std::vector<RigidBodyState>& bodies() const { return bodies_; }
     std::size_t memoryBytes() const;
 
     // What effects and passes use.
@@ -68,6 +78,9 @@ public:
     const CaseSetup& setup() const { return setup_; }
     std::vector<Vec<D>>& priorAcceleration() { return accPrior_; }
     std::vector<double>& scratch() { return scratch_; }
+    std::vector<RigidBodyState>& mutableBodies() { return bodies_; }
+    // Per body, the reaction to the wall terms of the last momentum pass (respondToFluid reads it).
+    const std::vector<BodyLoad>& bodyLoads() const { return bodyLoads_; }
     // Pressure and volume from the density, after anything changed the density.
     void updateFromDensity();
     // Wraps periodic positions, reorders by cell when due, and rebuilds the neighbour lists.
@@ -84,6 +97,9 @@ private:
     // The pair loops compiled for the geometry's source and for one fluid or several (OneFluid, FluidStates).
     template <class Geometry, class Fluids> void acousticStep(double dt, const Geometry& geometry, const Fluids& fluids);
     void cachePairGeometry();
+    void buildNeighbourLists();      // and the fluid next to floating bodies
+    template <class Fluids, class Scheme, class Geometry>
+    void takeBodyLoads(const PairInputs<D, Fluids>& in, const Scheme& scheme, const Geometry& geometry);
     void computeDivergenceCorrection();
 
     CaseSetup setup_;
@@ -106,6 +122,10 @@ private:
     double lastDt_ = 0;
     double skin_ = 0;
     double wallSpeed_ = 0;                     // the fastest wall particle (Effect::maxWallSpeed)
+    std::vector<RigidBodyState> bodies_;
+    std::vector<int> bodyOfWall_;              // per wall body: its entry in bodies_, or -1
+    std::vector<std::uint32_t> nearBodies_;    // the fluid particles with a floating body's particle in support
+    std::vector<BodyLoad> bodyLoads_;
     StepStatistics stats_;
 };
 

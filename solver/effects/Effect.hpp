@@ -70,6 +70,10 @@ public:
     // 7. Every acoustic sub-step, at its start t, before the pair passes: the bodies' kinematics (the velocity and
     //    acceleration of their wall particles, which the wall model reads).
     virtual void subStep(Simulation<D>&, double /*t*/, double /*dt*/) {}
+    // 8. Every acoustic sub-step, after the momentum pass, before the fluid moves on: a floating body takes the
+    //    fluid's force on it (Simulation::bodyLoads, the reaction to the wall terms just applied) and moves to the
+    //    end of the sub-step.
+    virtual void respondToFluid(Simulation<D>&, double /*dt*/) {}
 };
 
 // One key of an effect's dictionary, with its default (empty: the key is required) and meaning.

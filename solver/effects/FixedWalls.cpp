@@ -20,7 +20,7 @@ public:
         for (const auto& w : walls_) {
             const bool sliding = w.velocity != std::array<double, 3>{0, 0, 0};
             items.push_back(fmt::format("{} ({}{})", w.name, w.noSlip ? "no-slip" : "slip",
-                                        w.moving ? ", moving (bodyMotion)"
+                                        w.moving ? ", moving (bodyMotion)" : w.floating ? ", floating (floatingBodies)"
                                         : sliding ? fmt::format(", sliding at ({}) m/s", fmt::join(w.velocity.begin(), w.velocity.begin() + D, ", "))
                                                   : ""));
         }
@@ -38,7 +38,7 @@ public:
         for (std::size_t w = 0; w < P.size(); ++w) {
             if (P.kind[w] != Kind::wall) continue;
             const auto& wall = walls_.at(static_cast<std::size_t>(P.material[w]));
-            if (wall.moving) continue;   // bodyMotion sets its particles' kinematics
+            if (wall.moving || wall.floating) continue;   // bodyMotion or floatingBodies sets their kinematics
             for (int k = 0; k < D; ++k) P.vel[w][k] = wall.velocity[k];
             P.acc[w].setZero();
         }

@@ -11,8 +11,8 @@ namespace sluice {
 
 template <int D>
 Snapshot<D>::Snapshot(double time, const Particles<D>& particles, const Kernel& kernel, const Box<D>& grid,
-                      const CaseSetup& setup) :
-    time_(time), particles_(particles), kernel_(kernel), grid_(grid), setup_(setup),
+                      const CaseSetup& setup, const std::vector<RigidBodyState>& bodies) :
+    time_(time), particles_(particles), kernel_(kernel), grid_(grid), setup_(setup), bodies_(bodies),
     eos_(setup.physics.equationsOfState()) {
     for (int k = 0; k < D; ++k) gravity_[k] = setup.physics.gravity[k];
 }

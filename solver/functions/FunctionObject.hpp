@@ -6,6 +6,7 @@
 // itself by name in its own source file (RegisterFunction), as effects do.
 #include "case/Dict.hpp"
 #include "core/Registry.hpp"
+#include "core/RigidBody.hpp"
 #include "effects/Effect.hpp"
 #include "functions/CsvFile.hpp"
 #include "interaction/WallModel.hpp"
@@ -27,13 +28,14 @@ namespace sluice {
 template <int D> class Snapshot {
 public:
     Snapshot(double time, const Particles<D>& particles, const Kernel& kernel, const Box<D>& grid,
-             const CaseSetup& setup);
+             const CaseSetup& setup, const std::vector<RigidBodyState>& bodies);
 
     double time() const { return time_; }
     const Particles<D>& particles() const { return particles_; }
     const Kernel& kernel() const { return kernel_; }
     const Box<D>& grid() const { return grid_; }              // for the minimum image on periodic axes
     const CaseSetup& setup() const { return setup_; }          // physics (gravity, rho0, EOS, walls), schemes, dx
+    const std::vector<RigidBodyState>& bodies() const { return bodies_; }   // the floating bodies' states
     // The equation of state of fluid particle i's fluid.
     const EquationOfState& eosOf(std::size_t i) const { return fluidStates().of(i); }
     FluidStates fluidStates() const { return {eos_.data(), eos_.size() > 1 ? particles_.material.data() : nullptr}; }
@@ -53,6 +55,7 @@ private:
     const Kernel& kernel_;
     const Box<D>& grid_;
     const CaseSetup& setup_;
+    const std::vector<RigidBodyState>& bodies_;
     std::vector<EquationOfState> eos_;   // one per fluid
     Vec<D> gravity_;
     // Built once even when threads ask at the same time (a parallel loop over stations or grid nodes).

@@ -2,6 +2,7 @@
 
 #include "case/CaseError.hpp"
 #include "case/Dict.hpp"
+#include "io/BodyStates.hpp"
 
 #include <fmt/format.h>
 #include <yaml-cpp/yaml.h>
@@ -85,13 +86,6 @@ public:
 private:
     int was_;
 };
-
-// YAML's spellings for the values that "{:.17g}" would write as "inf" and "nan", which YAML reads as strings.
-std::string yamlNumber(double x) {
-    if (std::isnan(x)) return ".nan";
-    if (std::isinf(x)) return x > 0 ? ".inf" : "-.inf";
-    return fmt::format("{:.17g}", x);
-}
 
 template <class T, class Format> std::string yamlList(const T& values, int count, Format&& format) {
     std::string out = "[";
@@ -397,6 +391,13 @@ long readCount(const Dict& dict, const char* key) {
 
 } // namespace
 
+// YAML's spellings for the values that "{:.17g}" would write as "inf" and "nan", which YAML reads as strings.
+std::string yamlNumber(double x) {
+    if (std::isnan(x)) return ".nan";
+    if (std::isinf(x)) return x > 0 ? ".inf" : "-.inf";
+    return fmt::format("{:.17g}", x);
+}
+
 std::string timeName(double time, int precision) {
     if (time == 0) time = 0;   // no "-0"
     return fmt::format("{:.{}g}", time, precision);
@@ -419,6 +420,7 @@ void writeTimeDirectory(const fs::path& caseDir, const std::string& name, const 
     try {
         writeParticles(tmp / "particles.vtp", state.particles);
         writeText(tmp / "time", timeText(name, state));
+        if (!state.bodies.empty()) writeText(tmp / "bodies", bodyStatesText(name, state.bodies));
     } catch (...) {
         std::error_code ignored;
         fs::remove_all(tmp, ignored);   // nothing half-written stays behind
@@ -478,6 +480,7 @@ template <int D> TimeState<D> readTimeDirectory(const fs::path& dir) {
 
     if (dict.has("gridMin") || dict.has("gridMax") || dict.has("periodic"))
         state.grid = readGrid<D>(dict, timeFile);
+    if (fs::exists(dir / "bodies")) state.bodies = readBodyStates(dir / "bodies");
     return state;
 }
 

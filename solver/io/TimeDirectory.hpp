@@ -1,9 +1,10 @@
 #pragma once
 // A written time: `<case>/<timeName>/particles.vtp` (VTK XML PolyData, appended raw binary, doubles) with the
-// particle state, and `<case>/<timeName>/time` (YAML) with the time, step index and the neighbour-grid box that
-// restart needs to continue bit-for-bit. A time directory is written as `<timeName>.tmp` and renamed, so a run
+// particle state, `<case>/<timeName>/time` (YAML) with the time, step index and the neighbour-grid box that
+// restart needs to continue bit-for-bit, and with floating bodies `<case>/<timeName>/bodies` (io/BodyStates.hpp). A time directory is written as `<timeName>.tmp` and renamed, so a run
 // stopped at any moment leaves only whole time directories.
 #include "core/Particles.hpp"
+#include "core/RigidBody.hpp"
 #include "neighbours/NeighbourSearch.hpp"
 
 #include <filesystem>
@@ -20,6 +21,9 @@ struct TimeInfo {
     double spacing = 0;        // particle spacing dx the case was generated with (h = hOverDx dx)
 };
 
+// A number as YAML that reads back to the same double ("{:.17g}", and YAML's .nan and .inf).
+std::string yamlNumber(double x);
+
 // OpenFOAM-style name of a time: the shortest of up to `precision` significant digits ("0", "0.05", "1.25").
 std::string timeName(double time, int precision);
 
@@ -27,6 +31,7 @@ template <int D> struct TimeState {
     TimeInfo info;
     Particles<D> particles;
     std::optional<Box<D>> grid;    // absent in 0/ written by the generator
+    std::vector<RigidBodyState> bodies;   // the floating bodies (<time>/bodies), absent without them
 };
 
 // Writes <caseDir>/<name>/ atomically. Throws std::runtime_error with the path when it cannot.

@@ -63,7 +63,7 @@ public:
     // Writes 0/ and returns the number of fluid particles.
     template <int D> std::size_t generate() {
         auto generated = generateParticles<D>(dir_);
-        writeTimeDirectory<D>(dir_, "0", {{0.0, 0, 0.0, generated.dx}, generated.particles, std::nullopt});
+        writeTimeDirectory<D>(dir_, "0", {{0.0, 0, 0.0, generated.dx}, generated.particles, std::nullopt, {}});
         writeSeries(dir_);
         return generated.particles.nFluid;
     }

@@ -440,7 +440,7 @@ TEST_F(CaseDirectory, PhysicalPropertiesWallErrors) {
               "constant/physicalProperties:7: key 'walls.tank.noSlip': expected true or false, got 'maybe'");
     EXPECT_EQ(physicsError("dimension: 2\n" + water + "walls:\n  tank: { slip: true }\n"),
               "constant/physicalProperties:7: key 'walls.tank.slip': unknown key; valid keys: noSlip, velocity, "
-              "friction, motion");
+              "friction, motion, floating");
     EXPECT_EQ(physicsError("dimension: 2\n" + water + "walls:\n  tank: { velocity: [1] }\n"),
               "constant/physicalProperties:7: key 'walls.tank.velocity': expected 2 numbers, got 1");
     EXPECT_EQ(physicsError("dimension: 2\n" + water + "walls:\n  tank:\n"),

@@ -102,7 +102,7 @@ protected:
         auto f = makeFunction<2>(entry, {name, dir_, "0", &setup_});
         const Kernel kernel = caseKernel(setup_, 2);
         const Box<2> grid = boxAround(P, kernel.support());
-        f->execute(Snapshot<2>(time, P, kernel, grid, setup_));
+        f->execute(Snapshot<2>(time, P, kernel, grid, setup_, {}));
     }
     // The numbers of the last row of postProcessing/<name>/0/<file>, and its column line.
     std::vector<double> lastRow(const std::string& name, const std::string& file, std::string* columns = nullptr) const {

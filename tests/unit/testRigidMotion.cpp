@@ -261,7 +261,7 @@ TEST(BodyMotion, AWallMovesByItsMotionOrSlidesByItsVelocityNotBoth) {
         ADD_FAILURE() << "no error";
     } catch (const CaseError& e) {
         EXPECT_STREQ(e.what(), "constant/physicalProperties:3: key 'walls.lid.velocity': a moving wall's velocity comes "
-                               "from its motion: give 'motion' or 'velocity', not both");
+                               "from its motion: drop 'velocity'");
     }
 }
 
@@ -283,7 +283,7 @@ TEST(BodyMotion, ReportGivesTheBodysPoseAndRates) {
     grid.lo = Vec<2>(0, 0);
     grid.hi = Vec<2>(1, 1);
     const double t = 0.3;   // past the ramp (0.02 s): turned by omega (t - T/2) = 10 x 0.29 rad
-    f->execute(Snapshot<2>(t, P, kernel, grid, setup));
+    f->execute(Snapshot<2>(t, P, kernel, grid, setup, {}));
     std::ifstream in(dir / "postProcessing/plate/0/bodyMotion.csv");
     std::string line, last;
     while (std::getline(in, line))

@@ -11,7 +11,7 @@ namespace {
 template <int D> int generate(const std::filesystem::path& caseDir) {
     auto generated = sluice::generateParticles<D>(caseDir);
     const auto& P = generated.particles;
-    sluice::TimeState<D> state{{0.0, 0, 0.0, generated.dx}, P, std::nullopt};
+    sluice::TimeState<D> state{{0.0, 0, 0.0, generated.dx}, P, std::nullopt, {}};
     sluice::writeTimeDirectory(caseDir, "0", state);
     sluice::writeSeries(caseDir);
     // What each region asked for against what its particles fill: a lattice rarely fits a shape exactly.
