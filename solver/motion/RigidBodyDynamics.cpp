@@ -22,7 +22,8 @@ MassProperties MassSums::of(double mass, const Eigen::Vector3d* centre) const {
     const Eigen::Vector3d& c = m.centre;
     const Eigen::Matrix3d S = second_ - c * first_.transpose() - first_ * c.transpose() + volume_ * c * c.transpose();
     const double density = mass / volume_;
-    m.inertia = density * (S.trace() * Eigen::Matrix3d::Identity() - S + selfInertia_ * Eigen::Matrix3d::Identity());
+    const Eigen::Matrix3d I = density * (S.trace() * Eigen::Matrix3d::Identity() - S + selfInertia_ * Eigen::Matrix3d::Identity());
+    m.inertia = 0.5 * (I + I.transpose());   // symmetric to the bit, as <time>/bodies writes it (six numbers)
     return m;
 }
 

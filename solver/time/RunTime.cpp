@@ -28,8 +28,13 @@ double RunTime::nextWriteTime() const {
 }
 
 double RunTime::nextStop() const {
-    if (control_.writeControl == WriteControl::adjustableRunTime)
-        return std::min(nextWriteTime(), control_.endTime);
+    if (control_.writeControl == WriteControl::adjustableRunTime) {
+        // An end time on the write grid (0.15, where 3 x 0.05 = 0.15000000000000002) stops where that write time
+        // does, so that a run stopped there and continued steps exactly as the run that went through it.
+        const double write = nextWriteTime();
+        if (std::abs(write - control_.endTime) <= timeTolerance * control_.writeInterval) return write;
+        return std::min(write, control_.endTime);
+    }
     return control_.endTime;
 }
 

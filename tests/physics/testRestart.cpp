@@ -88,3 +88,37 @@ TEST(Restart, MovingBodyRestartsBitForBit) {
             if (a.particles.id[v] == start.particles.id[w]) moved = std::max(moved, (a.particles.pos[v] - start.particles.pos[w]).norm());
     EXPECT_GT(moved, 0.01);
 }
+
+// A floating body's state (centre, orientation, velocities, accelerations, mass and inertia) is written with every
+// time, each number to the bit: a restart goes on as the straight run, body and water alike. The water column
+// falls on a floating box that lies on the tank's floor, so that contact, weight and the fluid's force all act.
+TEST(Restart, FloatingBodyRestartsBitForBit) {
+    cases::TestCase straight("damBreak2D", "straightFloating"), split("damBreak2D", "splitFloating");
+    for (auto* c : {&straight, &split}) {
+        c->write("constant/physicalProperties",
+                 "dimension: 2\ngravity: [0, -9.81]\n"
+                 "fluids:\n  water: { rho0: 1000, nu: 1e-6, Umax: 3.43, eos: { type: linear } }\n"
+                 "walls:\n  tank: { noSlip: false }\n  box: { floating: { density: 700 } }\n");
+        c->append("system/particleDict", "  - { type: box, wall: box, min: [1.5, 0.0], max: [1.8, 0.15] }\n");
+        c->set("system/particleDict", "dx", "0.03");
+        c->set("system/controlDict", "writeInterval", "0.05");
+        c->set("system/controlDict", "endTime", "0.3");
+        c->generate<2>();
+    }
+    ASSERT_EQ(straight.run(2), 0) << straight.log();
+    EXPECT_NE(straight.log().find("box: density 700 kg/m3"), std::string::npos) << straight.log();
+    split.set("system/controlDict", "endTime", "0.15");
+    ASSERT_EQ(split.run(2), 0) << split.log();
+    split.set("system/controlDict", "endTime", "0.3");
+    ASSERT_EQ(split.run(1), 0) << split.log();
+    const auto a = straight.latest<2>(), b = split.latest<2>();
+    expectSameParticles(a, b);
+    ASSERT_EQ(a.bodies.size(), 1u);
+    ASSERT_EQ(b.bodies.size(), 1u);
+    EXPECT_EQ(a.bodies[0].centre, b.bodies[0].centre);
+    EXPECT_EQ(a.bodies[0].orientation.coeffs(), b.bodies[0].orientation.coeffs());
+    EXPECT_EQ(a.bodies[0].velocity, b.bodies[0].velocity);
+    EXPECT_EQ(a.bodies[0].angularMomentum, b.bodies[0].angularMomentum);
+    // The surge did push the box along the floor.
+    EXPECT_GT(a.bodies[0].centre.x() - 1.65, 0.01);
+}
