@@ -32,6 +32,7 @@ add_executable(physicsTests
   physics/testBodyForceTable.cpp
   physics/testStokesSecondProblem.cpp
   physics/testTaylorCouette.cpp
+  physics/testFloatingBox.cpp
   physics/testTwoFluids.cpp
   physics/testTestCase.cpp
 )
