@@ -68,12 +68,18 @@ Outcome runOne(const std::string& text, int target, std::string* message) {
             const ControlDict c = ControlDict::parse(d);
             // What the function objects read of their entries: their own constructors, which open no file. The
             // dimension is the case's, which this file does not say: an entry either dimension accepts is accepted.
+            // So are the walls: the body an entry names is taken to be a floating wall of the case.
             for (const auto& [name, entry] : c.functions) {
                 const auto check = [&, &name = name, &entry = entry](auto dimension) {
                     constexpr int D = decltype(dimension)::value;
                     CaseSetup setup;
                     setup.physics.dimension = D;
                     setup.physics.gravity[D - 1] = -9.81;
+                    if (entry.has("body")) {
+                        PhysicalProperties::Wall wall{entry.get<std::string>("body")};
+                        wall.floating = true;
+                        setup.physics.walls.push_back(wall);
+                    }
                     (void)makeFunction<D>(entry, {name, "fuzz", "0", &setup});
                 };
                 try {
