@@ -283,3 +283,77 @@ TEST(FloatingBodies, FluidAndBodiesKeepTheirAngularMomentum) {
     EXPECT_LT((end.momentum - start.momentum).norm(), 1e-12 * start.scale);
     EXPECT_LT(std::abs(end.angularMomentum - start.angularMomentum), 1e-12 * start.scale);
 }
+
+namespace {
+
+// The 3-D free tank: a cube of water in a floating tank with a floating box off its centre, the water turning
+// about a tilted axis and sliding, so that both bodies translate and turn in all three directions.
+Simulation<3> freeTank3D() {
+    const double dx = 0.1;
+    const Dict physics = Dict::parse(
+        "dimension: 3\ngravity: [0, 0, 0]\nfluids: { water: { rho0: 1000, nu: 1e-3, eos: { type: linear, c0: 10, "
+        "pBackground: 100 } } }\nwalls: { tank: { floating: { mass: 3000 } }, box: { floating: { density: 400 } } }\n",
+        "constant/physicalProperties");
+    const Dict schemes = Dict::parse("interaction: { scheme: riemann, limiter: lowDissipation, eta: 3 }\n"
+                                     "kernel: { type: wendlandC2, hOverDx: 1.3 }\ntimeStepping: { scheme: dualCriteria }\n"
+                                     "densityFilter: { type: none }\n", "system/sphSchemes");
+    CaseSetup setup = CaseSetup::parse(physics, schemes);
+    setup.dx = dx;
+    setup.hasWalls = true;
+    Particles<3> P;
+    auto add = [&](const Vec<3>& x, Kind kind, int material, const Vec<3>& v) {
+        const std::size_t i = P.size();
+        P.resize(i + 1);
+        P.pos[i] = x;
+        P.vel[i] = v;
+        P.rho[i] = 1000;
+        P.mass[i] = 1000 * dx * dx * dx;
+        P.kind[i] = kind;
+        P.material[i] = material;
+        P.id[i] = static_cast<std::int64_t>(i);
+    };
+    const Vec<3> centre(0.5, 0.5, 0.5), axis = Vec<3>(1, 2, 3).normalized();
+    auto inBox = [](const Vec<3>& x) { return std::abs(x.x() - 0.4) < 0.2 && std::abs(x.y() - 0.5) < 0.1 && std::abs(x.z() - 0.55) < 0.15; };
+    for (int pass = 0; pass < 2; ++pass)
+        for (int k = -3; k < 13; ++k)
+            for (int j = -3; j < 13; ++j)
+                for (int i = -3; i < 13; ++i) {
+                    const Vec<3> x((i + 0.5) * dx, (j + 0.5) * dx, (k + 0.5) * dx);
+                    const bool inside = i >= 0 && i < 10 && j >= 0 && j < 10 && k >= 0 && k < 10;
+                    if (pass == 0 && inside && !inBox(x)) add(x, Kind::fluid, 0, 0.5 * axis.cross(x - centre) + Vec<3>(0.2, 0, 0));
+                    if (pass == 1 && !inside) add(x, Kind::wall, 0, Vec<3>::Zero());
+                    if (pass == 1 && inside && inBox(x)) add(x, Kind::wall, 1, Vec<3>::Zero());
+                }
+    P.nFluid = 0;
+    for (const Kind k : P.kind) P.nFluid += k == Kind::fluid;
+    Box<3> grid;
+    grid.lo = Vec<3>::Constant(-1);
+    grid.hi = Vec<3>::Constant(2);
+    return Simulation<3>(setup, P, grid, 0.0, 0);
+}
+
+} // namespace
+
+// The same balance in 3-D, where the bodies turn about every axis (quaternions, full inertia tensors): the
+// linear momentum of fluid and bodies stays at its start value to round-off.
+TEST(FloatingBodies, FluidAndBodiesKeepTheirMomentumIn3D) {
+    Simulation<3> sim = freeTank3D();
+    ASSERT_EQ(sim.bodies().size(), 2u);
+    auto momentum = [&] {
+        Vector3 p = Vector3::Zero();
+        double scale = 0;
+        const auto& P = sim.particles();
+        for (std::size_t i = 0; i < P.nFluid; ++i) p += P.mass[i] * P.vel[i], scale += P.mass[i] * P.vel[i].norm();
+        for (const auto& b : sim.bodies()) p += b.mass * b.velocity, scale += b.mass * b.velocity.norm();
+        return std::pair{p, scale};
+    };
+    const auto [p0, scale] = momentum();
+    for (int step = 0; step < 20; ++step) sim.advance(10.0);
+    const auto [p1, ignored] = momentum();
+    const auto& box = sim.bodies()[1];
+    EXPECT_GT(box.angularVelocity.norm(), 1e-3) << "the water must turn the box";
+    EXPECT_GT(std::abs(box.angularVelocity.x()) * std::abs(box.angularVelocity.y()) * std::abs(box.angularVelocity.z()), 0.0);
+    EXPECT_NEAR(box.orientation.norm(), 1.0, 1e-14);
+    EXPECT_LT((p1 - p0).norm(), 1e-12 * scale);
+}
+
