@@ -3,9 +3,13 @@
 //   f(x) = sum_j f_j V_j W(|x - x_j|) / sum_j V_j W(|x - x_j|),
 // so a probe on a wall averages over a sensor of radius 2h; a probe with no fluid in reach reads NaN.
 //   P1: { type: probes, points: [[3.22, 0.12]], interval: 0.001 }      -> postProcessing/P1/<start>/probes.csv
+// With `body: NAME` of a moving wall (one with a `motion`), the points are where they are at t = 0 and move with
+// the body, as a pressure sensor on a rolling tank's wall does.
 #include "functions/FunctionObject.hpp"
+#include "motion/RigidMotion.hpp"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <limits>
 
@@ -14,14 +18,29 @@ namespace sluice {
 template <int D> class Probes : public FunctionObject<D> {
 public:
     Probes(const Dict& entry, const FunctionContext& context) : FunctionObject<D>(entry, context) {
-        entry.allowOnly({"type", "points", "interval"});
+        entry.allowOnly({"type", "points", "interval", "body"});
         points_ = readPoints<D>(entry, "points");
+        if (!entry.has("body")) return;
+        body_ = entry.get<std::string>("body");
+        const auto& physics = context.setup->physics;
+        const int index = physics.wallIndex(body_);
+        if (index < 0 || !physics.walls[static_cast<std::size_t>(index)].moving) {
+            std::vector<std::string> moving;
+            for (const auto& w : physics.walls)
+                if (w.moving) moving.push_back(w.name);
+            entry.fail("body", fmt::format("no moving wall '{}' in constant/physicalProperties (probes follow a wall's "
+                                           "motion); moving walls: {}", body_,
+                                           moving.empty() ? "none" : fmt::format("{}", fmt::join(moving, ", "))));
+        }
+        motion_ = readMotion(context.setup->physicsDict.sub("walls").sub(body_).sub("motion"), D, context.setup->caseDir);
     }
 
 private:
     void sample(const Snapshot<D>& s) override {
         std::string header = fmt::format("# probes '{}': Shepard-normalised kernel average over the fluid within 2h "
-                                         "of each point, {}\n", this->name(), this->sampling());
+                                         "of each point{}, {}\n", this->name(),
+                                         motion_ ? fmt::format(" (points at t = 0, moving with wall '{}')", body_) : "",
+                                         this->sampling());
         std::string columns = "time";
         for (std::size_t k = 0; k < points_.size(); ++k) {
             header += fmt::format("# probe {}: {}\n", k, pointText<D>(points_[k]));
@@ -31,7 +50,11 @@ private:
         auto& out = this->csv("probes.csv", header, columns);
         const double nan = std::numeric_limits<double>::quiet_NaN();
         std::string row = fmt::format("{:.9g}", s.time());
-        for (const auto& x : points_) {
+        const RigidPose pose = motion_ ? motion_->at(s.time()) : RigidPose{};
+        for (const auto& X : points_) {
+            Vec3 x3 = Vec3::Zero();
+            x3.template head<D>() = X;
+            const Vec<D> x = (pose.centre() + pose.rotation * (x3 - pose.origin)).template head<D>();
             const auto sums = kernelSums(s, x);
             row += fmt::format(",{:.9g}", sums.w > 0 ? sums.p / sums.w : nan);
             for (int a = 0; a < D; ++a) row += fmt::format(",{:.9g}", sums.w > 0 ? sums.U[a] / sums.w : nan);
@@ -40,6 +63,8 @@ private:
     }
 
     std::vector<Vec<D>> points_;
+    std::string body_;
+    std::unique_ptr<RigidMotion> motion_;   // null: the points stay
 };
 
 namespace {

@@ -152,6 +152,25 @@ TEST_F(Functions, ProbesReadTheHydrostaticPressure) {
     EXPECT_TRUE(std::isnan(row[7])) << "a probe with no fluid in reach reads NaN";
 }
 
+// A probe on a moving body samples where the body has carried it: a point given at t = 0, on a wall sliding
+// down at 0.2 m/s, reads at t = 0.5 s what a fixed probe 0.1 m lower reads. A fixed body is refused.
+TEST_F(Functions, ProbesMoveWithTheirBody) {
+    const double L = 1.0, H = 0.5;
+    setup_.physics.walls[2].moving = true;
+    setup_.physicsDict = Dict::parse("walls: { right: { motion: { type: linear, velocity: [0, -0.2] } } }",
+                                     "constant/physicalProperties");
+    const auto P = hydrostaticTank(L, H, setup_.physics.fluids[0].equationOfState());
+    sample("moving", "{ type: probes, body: right, points: [[0.513, 0.2]], interval: 0.1 }", P);
+    sample("fixed", "{ type: probes, points: [[0.513, 0.1]], interval: 0.1 }", P);
+    const auto moving = lastRow("moving", "probes.csv"), fixed = lastRow("fixed", "probes.csv");
+    ASSERT_EQ(moving.size(), 4u);
+    EXPECT_EQ(moving[1], fixed[1]);
+    EXPECT_NEAR(moving[1], rho0 * g * (H - 0.1), 1e-3 * rho0 * g * (H - 0.1));
+    EXPECT_EQ(errorOf("{ type: probes, body: left, points: [[0.1, 0.1]], interval: 0.1 }"),
+              "system/controlDict:1: key 'body': no moving wall 'left' in constant/physicalProperties (probes follow "
+              "a wall's motion); moving walls: right");
+}
+
 // The force is the reaction to the wall terms of the solver's momentum equation: summed over all bodies it is
 // -sum_i m_i (dv_i/dt - g), with dv_i/dt from the solver's own momentum pass and wall model (the velocity
 // reflected at the wall normal from the wall particles in the support; fluid-fluid pairs cancel). The fluid
