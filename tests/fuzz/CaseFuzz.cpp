@@ -5,6 +5,7 @@
 #include "functions/FunctionObject.hpp"
 
 #include <fmt/format.h>
+#include <yaml-cpp/yaml.h>
 
 #include <cxxabi.h>
 #include <fcntl.h>
@@ -68,7 +69,7 @@ Outcome runOne(const std::string& text, int target, std::string* message) {
             const ControlDict c = ControlDict::parse(d);
             // What the function objects read of their entries: their own constructors, which open no file. The
             // dimension is the case's, which this file does not say: an entry either dimension accepts is accepted.
-            // So are the walls: the body an entry names is taken to be a floating wall of the case.
+            // So are the walls: the body an entry names is taken to be a wall of the case that moves (at rest).
             for (const auto& [name, entry] : c.functions) {
                 const auto check = [&, &name = name, &entry = entry](auto dimension) {
                     constexpr int D = decltype(dimension)::value;
@@ -77,8 +78,14 @@ Outcome runOne(const std::string& text, int target, std::string* message) {
                     setup.physics.gravity[D - 1] = -9.81;
                     if (entry.has("body")) {
                         PhysicalProperties::Wall wall{entry.get<std::string>("body")};
-                        wall.floating = true;
+                        wall.moving = true;
                         setup.physics.walls.push_back(wall);
+                        YAML::Node motion;
+                        motion["type"] = "linear";
+                        for (int k = 0; k < D; ++k) motion["velocity"].push_back(0);
+                        YAML::Node physics;
+                        physics["walls"][wall.name]["motion"] = motion;
+                        setup.physicsDict = Dict::parse(YAML::Dump(physics), "constant/physicalProperties");
                     }
                     (void)makeFunction<D>(entry, {name, "fuzz", "0", &setup});
                 };
