@@ -204,14 +204,15 @@ template <int D> void Simulation<D>::buildNeighbourLists() {
     const auto& P = particles_;
     neighbours_.build(P);
     if (bodies_.empty()) return;
-    nearBodies_.clear();
-    for (std::size_t i = 0; i < P.nFluid; ++i) {
-        bool near = false;
+    std::vector<std::uint8_t> near(P.nFluid, 0);
+    forEach(P.nFluid, [&](std::size_t i) {
         neighbours_.forEachNeighbour(i, P.pos, Row::walls, [&](const Neighbour<D>& n) {
-            near = near || bodyOfWall_[static_cast<std::size_t>(P.material[n.j])] >= 0;
+            near[i] = near[i] || bodyOfWall_[static_cast<std::size_t>(P.material[n.j])] >= 0;
         });
-        if (near) nearBodies_.push_back(static_cast<std::uint32_t>(i));
-    }
+    });
+    nearBodies_.clear();
+    for (std::size_t i = 0; i < P.nFluid; ++i)
+        if (near[i]) nearBodies_.push_back(static_cast<std::uint32_t>(i));
 }
 
 // The reaction to the wall terms of the momentum pass on each floating body: the same pair pressures from the

@@ -81,6 +81,8 @@ public:
     std::vector<RigidBodyState>& mutableBodies() { return bodies_; }
     // Per body, the reaction to the wall terms of the last momentum pass (respondToFluid reads it).
     const std::vector<BodyLoad>& bodyLoads() const { return bodyLoads_; }
+    // The fluid particles with a floating body's particle in their support, as the neighbour lists last found.
+    const std::vector<std::uint32_t>& fluidNearBodies() const { return nearBodies_; }
     // Pressure and volume from the density, after anything changed the density.
     void updateFromDensity();
     // Wraps periodic positions, reorders by cell when due, and rebuilds the neighbour lists.

@@ -144,7 +144,7 @@ public:
         const auto& P = sim.particles();
         const auto& ns = sim.neighbours();
         const double eps = 0.01 * sim.kernel().h();
-        for (std::size_t i = 0; i < P.nFluid; ++i)
+        for (const std::size_t i : sim.fluidNearBodies())
             ns.forEachNeighbour(i, P.pos, Row::walls, [&](const Neighbour<D>& n) {
                 const int b = bodyOfWall_[static_cast<std::size_t>(P.material[n.j])];
                 if (b < 0 || !noSlip_[static_cast<std::size_t>(P.material[n.j])]) return;
