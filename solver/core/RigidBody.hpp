@@ -11,6 +11,8 @@ namespace sluice {
 struct RigidBodyState {
     std::string name;                  // its wall body in constant/physicalProperties
     Eigen::Vector3d centre = Eigen::Vector3d::Zero();    // of mass
+    Eigen::Vector3d startCentre = Eigen::Vector3d::Zero();   // the centre in the starting pose: a body point X
+                                                            // is at centre + R (X - startCentre)
     Eigen::Quaterniond orientation = Eigen::Quaterniond::Identity();
     Eigen::Vector3d velocity = Eigen::Vector3d::Zero();
     Eigen::Vector3d angularMomentum = Eigen::Vector3d::Zero();   // about the centre: the torques integrate it

@@ -196,7 +196,7 @@ private:
         const MassProperties m = sums.of(mass, spec.centre ? &*spec.centre : nullptr);
         RigidBodyState b;
         b.name = spec.name;
-        b.centre = m.centre;
+        b.centre = b.startCentre = m.centre;
         b.mass = mass;
         b.inertia = spec.inertia ? *spec.inertia : m.inertia;
         b.velocity = spec.velocity;

@@ -3,8 +3,8 @@
 //   f(x) = sum_j f_j V_j W(|x - x_j|) / sum_j V_j W(|x - x_j|),
 // so a probe on a wall averages over a sensor of radius 2h; a probe with no fluid in reach reads NaN.
 //   P1: { type: probes, points: [[3.22, 0.12]], interval: 0.001 }      -> postProcessing/P1/<start>/probes.csv
-// With `body: NAME` of a moving wall (one with a `motion`), the points are where they are at t = 0 and move with
-// the body, as a pressure sensor on a rolling tank's wall does.
+// With `body: NAME` of a moving or floating wall, the points are where they are at the start and move with the
+// body, as a pressure sensor on a rolling tank's wall or on a floating hull does.
 #include "functions/FunctionObject.hpp"
 #include "motion/RigidMotion.hpp"
 
@@ -24,22 +24,23 @@ public:
         body_ = entry.get<std::string>("body");
         const auto& physics = context.setup->physics;
         const int index = physics.wallIndex(body_);
-        if (index < 0 || !physics.walls[static_cast<std::size_t>(index)].moving) {
-            std::vector<std::string> moving;
+        const auto* wall = index < 0 ? nullptr : &physics.walls[static_cast<std::size_t>(index)];
+        if (!wall || !(wall->moving || wall->floating)) {
+            std::vector<std::string> valid;
             for (const auto& w : physics.walls)
-                if (w.moving) moving.push_back(w.name);
-            entry.fail("body", fmt::format("no moving wall '{}' in constant/physicalProperties (probes follow a wall's "
-                                           "motion); moving walls: {}", body_,
-                                           moving.empty() ? "none" : fmt::format("{}", fmt::join(moving, ", "))));
+                if (w.moving || w.floating) valid.push_back(w.name);
+            entry.fail("body", fmt::format("no moving or floating wall '{}' in constant/physicalProperties; they are: {}",
+                                           body_, valid.empty() ? "none" : fmt::format("{}", fmt::join(valid, ", "))));
         }
-        motion_ = readMotion(context.setup->physicsDict.sub("walls").sub(body_).sub("motion"), D, context.setup->caseDir);
+        if (wall->moving)
+            motion_ = readMotion(context.setup->physicsDict.sub("walls").sub(body_).sub("motion"), D, context.setup->caseDir);
     }
 
 private:
     void sample(const Snapshot<D>& s) override {
         std::string header = fmt::format("# probes '{}': Shepard-normalised kernel average over the fluid within 2h "
                                          "of each point{}, {}\n", this->name(),
-                                         motion_ ? fmt::format(" (points at t = 0, moving with wall '{}')", body_) : "",
+                                         body_.empty() ? "" : fmt::format(" (points at the start, moving with wall '{}')", body_),
                                          this->sampling());
         std::string columns = "time";
         for (std::size_t k = 0; k < points_.size(); ++k) {
@@ -50,7 +51,7 @@ private:
         auto& out = this->csv("probes.csv", header, columns);
         const double nan = std::numeric_limits<double>::quiet_NaN();
         std::string row = fmt::format("{:.9g}", s.time());
-        const RigidPose pose = motion_ ? motion_->at(s.time()) : RigidPose{};
+        const RigidPose pose = bodyPose(s);
         for (const auto& X : points_) {
             Vec3 x3 = Vec3::Zero();
             x3.template head<D>() = X;
@@ -62,9 +63,23 @@ private:
         out.row(row);
     }
 
+    // Where the body has carried its starting pose: its motion's pose, or a floating body's state (which a
+    // time written before it floated does not hold: the points stay).
+    RigidPose bodyPose(const Snapshot<D>& s) const {
+        if (motion_) return motion_->at(s.time());
+        RigidPose pose;
+        for (const auto& b : s.bodies())
+            if (b.name == body_) {
+                pose.origin = b.startCentre;
+                pose.displacement = b.centre - b.startCentre;
+                pose.rotation = b.orientation.toRotationMatrix();
+            }
+        return pose;
+    }
+
     std::vector<Vec<D>> points_;
-    std::string body_;
-    std::unique_ptr<RigidMotion> motion_;   // null: the points stay
+    std::string body_;                      // empty: the points stay
+    std::unique_ptr<RigidMotion> motion_;   // of a moving body
 };
 
 namespace {

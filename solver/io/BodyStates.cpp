@@ -33,9 +33,9 @@ std::string bodyStatesText(const std::string& timeName, const std::vector<RigidB
         const double quaternion[4] = {q.w(), q.x(), q.y(), q.z()};
         const Eigen::Matrix3d& I = b.inertia;
         const double inertia[6] = {I(0, 0), I(1, 1), I(2, 2), I(0, 1), I(0, 2), I(1, 2)};
-        text += fmt::format("{}:\n  centre: {}\n  orientation: {}\n  velocity: {}\n  angularMomentum: {}\n  angularVelocity: {}\n"
+        text += fmt::format("{}:\n  centre: {}\n  startCentre: {}\n  orientation: {}\n  velocity: {}\n  angularMomentum: {}\n  angularVelocity: {}\n"
                             "  acceleration: {}\n  angularAcceleration: {}\n  mass: {}\n  inertia: {}\n",
-                            b.name, list(b.centre.data(), 3), list(quaternion, 4), list(b.velocity.data(), 3),
+                            b.name, list(b.centre.data(), 3), list(b.startCentre.data(), 3), list(quaternion, 4), list(b.velocity.data(), 3),
                             list(b.angularMomentum.data(), 3), list(b.angularVelocity.data(), 3),
                             list(b.acceleration.data(), 3),
                             list(b.angularAcceleration.data(), 3), yamlNumber(b.mass), list(inertia, 6));
@@ -48,12 +48,13 @@ std::vector<RigidBodyState> readBodyStates(const std::filesystem::path& file) {
     std::vector<RigidBodyState> bodies;
     for (const auto& name : all.keys()) {
         const Dict d = all.sub(name);
-        d.allowOnly({"centre", "orientation", "velocity", "angularMomentum", "angularVelocity",
+        d.allowOnly({"centre", "startCentre", "orientation", "velocity", "angularMomentum", "angularVelocity",
                      "acceleration", "angularAcceleration",
                      "mass", "inertia"});
         RigidBodyState b;
         b.name = name;
         b.centre = vector3(d, "centre");
+        b.startCentre = vector3(d, "startCentre");
         const auto q = d.numbers("orientation", 4);
         b.orientation = Eigen::Quaterniond(q[0], q[1], q[2], q[3]);
         if (std::abs(b.orientation.norm() - 1) > 1e-9)

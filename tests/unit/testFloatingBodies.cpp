@@ -111,6 +111,7 @@ TEST(FloatingBodies, StateOfAWrittenTimeReadsBackBitForBit) {
     RigidBodyState b = body(2.5 + 1e-15, Eigen::Vector3d(0.1, 0.2, 0.3).asDiagonal());
     b.inertia(0, 1) = b.inertia(1, 0) = 1.0 / 3;
     b.centre = Vector3(0.1, -1.0 / 7, 1e-300);
+    b.startCentre = Vector3(-2.0 / 3, 0, 1e300);
     b.orientation = Eigen::Quaterniond(Eigen::AngleAxisd(0.3, Vector3(1, 2, 3).normalized()));
     b.velocity = Vector3(1.0 / 3, 2, 3);
     b.angularMomentum = Vector3(-1e-17, 0, 5);
@@ -126,6 +127,7 @@ TEST(FloatingBodies, StateOfAWrittenTimeReadsBackBitForBit) {
     const RigidBodyState& r = back[0];
     EXPECT_EQ(r.name, "box");
     EXPECT_EQ(r.centre, b.centre);
+    EXPECT_EQ(r.startCentre, b.startCentre);
     EXPECT_EQ(r.orientation.coeffs(), b.orientation.coeffs());
     EXPECT_EQ(r.velocity, b.velocity);
     EXPECT_EQ(r.angularMomentum, b.angularMomentum);

@@ -9,6 +9,8 @@
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
+#include <numbers>
+
 #include <unistd.h>
 
 #include <vtkDataArray.h>
@@ -167,8 +169,31 @@ TEST_F(Functions, ProbesMoveWithTheirBody) {
     EXPECT_EQ(moving[1], fixed[1]);
     EXPECT_NEAR(moving[1], rho0 * g * (H - 0.1), 1e-3 * rho0 * g * (H - 0.1));
     EXPECT_EQ(errorOf("{ type: probes, body: left, points: [[0.1, 0.1]], interval: 0.1 }"),
-              "system/controlDict:1: key 'body': no moving wall 'left' in constant/physicalProperties (probes follow "
-              "a wall's motion); moving walls: right");
+              "system/controlDict:1: key 'body': no moving or floating wall 'left' in constant/physicalProperties; "
+              "they are: right");
+}
+
+// On a floating body the points follow its state: a point given in the starting pose, on a body that has moved
+// by d and turned by 90 degrees about its centre, reads what a fixed probe at c + R (X - c0) reads.
+TEST_F(Functions, ProbesFollowAFloatingBody) {
+    const double L = 1.0, H = 0.5;
+    setup_.physics.walls[1].floating = true;
+    const auto P = hydrostaticTank(L, H, setup_.physics.fluids[0].equationOfState());
+    RigidBodyState body;
+    body.name = "left";
+    body.startCentre = Eigen::Vector3d(0.3, 0.3, 0);
+    body.centre = Eigen::Vector3d(0.5, 0.25, 0);
+    body.orientation = Eigen::Quaterniond(Eigen::AngleAxisd(std::numbers::pi / 2, Eigen::Vector3d::UnitZ()));
+    auto f = makeFunction<2>(Dict::parse("{ type: probes, body: left, points: [[0.4, 0.3]], interval: 0.1 }",
+                                         "system/controlDict"), {"floating", dir_, "0", &setup_});
+    const Kernel kernel = caseKernel(setup_, 2);
+    const Box<2> grid = boxAround(P, kernel.support());
+    f->execute(Snapshot<2>(0.5, P, kernel, grid, setup_, {body}));
+    sample("fixed", "{ type: probes, points: [[0.5, 0.35]], interval: 0.1 }", P);   // 0.1 along x turned to y
+    const auto moved = lastRow("floating", "probes.csv"), fixed = lastRow("fixed", "probes.csv");
+    ASSERT_EQ(moved.size(), 4u);
+    EXPECT_NEAR(moved[1], fixed[1], 1e-9 * fixed[1]);
+    EXPECT_NEAR(moved[1], rho0 * g * (H - 0.35), 1e-3 * rho0 * g * (H - 0.35));
 }
 
 // The force is the reaction to the wall terms of the solver's momentum equation: summed over all bodies it is
