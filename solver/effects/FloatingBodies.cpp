@@ -35,6 +35,7 @@ struct FloatingSpec {
     std::optional<Vector3> centre;
     std::optional<Eigen::Matrix3d> inertia;
     BodyConstraints constraints;
+    std::vector<std::string> fixed;          // as the case names them (a 2-D body's other motions are implied)
     Vector3 velocity = Vector3::Zero(), angularVelocity = Vector3::Zero();   // at the start of the run
 };
 
@@ -72,7 +73,8 @@ FloatingSpec readFloating(const Dict& f, const std::string& name, int wall, int 
     if (f.has("fixed")) {
         const std::vector<std::string> valid = D == 2 ? std::vector<std::string>{"x", "y", "rotationZ"}
                                                       : std::vector<std::string>{"x", "y", "z", "rotationX", "rotationY", "rotationZ"};
-        for (const auto& axis : f.names("fixed")) {
+        s.fixed = f.names("fixed");
+        for (const auto& axis : s.fixed) {
             const auto it = std::find(valid.begin(), valid.end(), axis);
             if (it == valid.end()) f.fail("fixed", fmt::format("unknown motion '{}'; valid: {}", axis, fmt::join(valid, ", ")));
             const char last = axis.back();
@@ -89,14 +91,8 @@ FloatingSpec readFloating(const Dict& f, const std::string& name, int wall, int 
 }
 
 std::string describe(const FloatingSpec& s) {
-    std::vector<std::string> fixed;
-    for (std::size_t k = 0; k < 3; ++k) {
-        const char* axis[] = {"x", "y", "z"};
-        if (!s.constraints.freeTranslation[k]) fixed.push_back(axis[k]);
-        if (!s.constraints.freeRotation[k]) fixed.push_back(std::string("rotation") + "XYZ"[k]);
-    }
     return fmt::format("{}: {}{}", s.name, s.mass ? fmt::format("mass {} kg", *s.mass) : fmt::format("density {} kg/m3", *s.density),
-                       fixed.empty() ? "" : fmt::format(", fixed {}", fmt::join(fixed, " ")));
+                       s.fixed.empty() ? "" : fmt::format(", fixed {}", fmt::join(s.fixed, " ")));
 }
 
 } // namespace
