@@ -5,10 +5,8 @@
 // the state the solver integrates (Simulation::bodies, kept in every written time).
 //   paddle: { type: bodyMotion, body: paddle, interval: 0.01 }
 #include "functions/FunctionObject.hpp"
-#include "motion/RigidMotion.hpp"
 
 #include <fmt/format.h>
-#include <fmt/ranges.h>
 
 #include <algorithm>
 #include <cmath>
@@ -21,17 +19,9 @@ public:
     BodyMotionReport(const Dict& entry, const FunctionContext& context) : FunctionObject<D>(entry, context) {
         entry.allowOnly({"type", "body", "interval"});
         body_ = entry.get<std::string>("body");
-        const auto& physics = context.setup->physics;
-        index_ = physics.wallIndex(body_);
-        std::vector<std::string> valid;
-        for (const auto& w : physics.walls)
-            if (w.moving || w.floating) valid.push_back(w.name);
-        const auto* wall = index_ < 0 ? nullptr : &physics.walls[static_cast<std::size_t>(index_)];
-        if (!wall || !(wall->moving || wall->floating))
-            entry.fail("body", fmt::format("no moving or floating wall '{}' in constant/physicalProperties; they are: {}",
-                                           body_, valid.empty() ? "none" : fmt::format("{}", fmt::join(valid, ", "))));
-        if (wall->moving)
-            motion_ = readMotion(context.setup->physicsDict.sub("walls").sub(body_).sub("motion"), D, context.setup->caseDir);
+        auto body = readMovingBody(entry, *context.setup, D);
+        index_ = body.index;
+        motion_ = std::move(body.motion);
     }
 
 private:

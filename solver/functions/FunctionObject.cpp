@@ -142,4 +142,20 @@ template KernelSums<3> kernelSums<3>(const Snapshot<3>&, const Vec<3>&);
 template double kernelVolume<2>(const Snapshot<2>&, const Vec<2>&);
 template double kernelVolume<3>(const Snapshot<3>&, const Vec<3>&);
 
+MovingBody readMovingBody(const Dict& entry, const CaseSetup& setup, int dimension) {
+    const auto name = entry.get<std::string>("body");
+    const auto& walls = setup.physics.walls;
+    MovingBody body{setup.physics.wallIndex(name), nullptr};
+    const auto* wall = body.index < 0 ? nullptr : &walls[static_cast<std::size_t>(body.index)];
+    if (!wall || !(wall->moving || wall->floating)) {
+        std::vector<std::string> valid;
+        for (const auto& w : walls)
+            if (w.moving || w.floating) valid.push_back(w.name);
+        entry.fail("body", fmt::format("no moving or floating wall '{}' in constant/physicalProperties; they are: {}",
+                                       name, valid.empty() ? "none" : fmt::format("{}", fmt::join(valid, ", "))));
+    }
+    if (wall->moving) body.motion = readMotion(setup.physicsDict.sub("walls").sub(name).sub("motion"), dimension, setup.caseDir);
+    return body;
+}
+
 } // namespace sluice

@@ -11,6 +11,7 @@
 #include "functions/CsvFile.hpp"
 #include "interaction/WallModel.hpp"
 #include "kernels/Kernel.hpp"
+#include "motion/RigidMotion.hpp"
 #include "neighbours/NeighbourSearch.hpp"
 #include "neighbours/PointSearch.hpp"
 
@@ -138,6 +139,14 @@ template <template <int> class F> struct RegisterFunction {
 template <int D> std::string pointText(const Vec<D>& x);
 // The points of a `points:` key, each of D coordinates.
 template <int D> std::vector<Vec<D>> readPoints(const Dict& entry, const std::string& key);
+
+// The wall body that an entry's `body` names, which must move by a `motion` or float (else the entry's error at
+// `body`, naming those that do): its index, and its motion (null for a floating body).
+struct MovingBody {
+    int index = -1;
+    std::unique_ptr<RigidMotion> motion;
+};
+MovingBody readMovingBody(const Dict& entry, const CaseSetup& setup, int dimension);
 // Sums over the fluid within the kernel support of x of V_j W, V_j W p_j, V_j W rho_j and V_j W v_j.
 template <int D> struct KernelSums {
     double w = 0, p = 0, rho = 0;

@@ -6,10 +6,8 @@
 // With `body: NAME` of a moving or floating wall, the points are where they are at the start and move with the
 // body, as a pressure sensor on a rolling tank's wall or on a floating hull does.
 #include "functions/FunctionObject.hpp"
-#include "motion/RigidMotion.hpp"
 
 #include <fmt/format.h>
-#include <fmt/ranges.h>
 
 #include <limits>
 
@@ -22,18 +20,7 @@ public:
         points_ = readPoints<D>(entry, "points");
         if (!entry.has("body")) return;
         body_ = entry.get<std::string>("body");
-        const auto& physics = context.setup->physics;
-        const int index = physics.wallIndex(body_);
-        const auto* wall = index < 0 ? nullptr : &physics.walls[static_cast<std::size_t>(index)];
-        if (!wall || !(wall->moving || wall->floating)) {
-            std::vector<std::string> valid;
-            for (const auto& w : physics.walls)
-                if (w.moving || w.floating) valid.push_back(w.name);
-            entry.fail("body", fmt::format("no moving or floating wall '{}' in constant/physicalProperties; they are: {}",
-                                           body_, valid.empty() ? "none" : fmt::format("{}", fmt::join(valid, ", "))));
-        }
-        if (wall->moving)
-            motion_ = readMotion(context.setup->physicsDict.sub("walls").sub(body_).sub("motion"), D, context.setup->caseDir);
+        motion_ = readMovingBody(entry, *context.setup, D).motion;
     }
 
 private:
