@@ -253,16 +253,32 @@ void buchner(Report& report, bool full) {
     const std::string name = "damBreak 2H x H, P1 (Buchner)";
     const fs::path dir = report.dir("buchnerP1");
     const int n = full ? 120 : 40;   // H/dx
-    cases::TestCase c("damBreak2D", "buchner");
-    bu::setUp(c, n, full ? 7.0 : 6.5);
-    c.generate<2>();
-    if (!ran(report, c, name, fmt::format("H/dx = {}", n))) return;
-    const bu::Series series = bu::simulated(c);
+    // After the impact the flow breaks up chaotically: round-off alone moves the quasi-static level by about
+    // 1 % either way. The rows hold the mean of five runs that differ only in the particles' order in memory
+    // (sortEvery, the tutorial's 50 first), hence in the order of their sums.
+    const std::vector<int> sortings = {50, 40, 45, 55, 60};
+    bu::Series series;   // the tutorial's run, for the CSV and the plot
+    bu::Features sim{0, 0, 0, 0}, sensor{0, 0, 0, 0};
+    double lowest = INFINITY, highest = -INFINITY;
+    for (const int sortEvery : sortings) {
+        cases::TestCase c("damBreak2D", fmt::format("buchner{}", sortEvery));
+        bu::setUp(c, n, full ? 7.0 : 6.5);
+        c.set("system/sphSchemes", "sortEvery", std::to_string(sortEvery));
+        c.generate<2>();
+        if (!ran(report, c, name, fmt::format("H/dx = {}, sortEvery {}", n, sortEvery))) return;
+        const bu::Series run = bu::simulated(c);
+        if (series.T.empty()) series = run;
+        const bu::Features f = bu::features(run), t = bu::features(bu::simulated(c, "P1sensor"));
+        const double w = 1.0 / static_cast<double>(sortings.size());
+        sim = {sim.impact + w * f.impact, sim.firstPeak + w * f.firstPeak, sim.quasiStatic + w * f.quasiStatic,
+               sim.secondPeak + w * f.secondPeak};
+        sensor = {0, sensor.firstPeak + w * t.firstPeak, sensor.quasiStatic + w * t.quasiStatic, 0};
+        lowest = std::min(lowest, f.quasiStatic), highest = std::max(highest, f.quasiStatic);
+    }
     std::ofstream csv(dir / "P1.csv");
     fmt::print(csv, "# P1 at (5.366H, 0.2H): Shepard kernel average over the fluid within 2h (h = 1.3 dx), sampled "
-                    "at 1 kHz; H/dx = {}\nT,p_over_rhogH\n", n);
+                    "at 1 kHz; H/dx = {}; the tutorial's run (sortEvery 50) of the five\nT,p_over_rhogH\n", n);
     for (std::size_t k = 0; k < series.T.size(); ++k) fmt::print(csv, "{:.6g},{:.6g}\n", series.T[k], series.p[k]);
-    const bu::Features sim = bu::features(series);
     for (const std::string& digitisation : bu::digitisations) {
         const bu::Features ref = bu::features(bu::measured(digitisation));
         const std::string against = " vs " + digitisation;
@@ -275,8 +291,10 @@ void buchner(Report& report, bool full) {
     }
     // The transducer (wallPressure) beside the probe: report only, so that the probe's bounded rows stay comparable
     // with earlier reports while issue 14 decides which of the two the bounds should hold.
-    const bu::Features sensor = bu::features(bu::simulated(c, "P1sensor"));
     const bu::Features ref = bu::features(bu::measured(bu::digitisations[0]));
+    report.add(reported(name, "quasi-static mean, T 3.3-5: the five runs' range (max - min)", highest - lowest, 0,
+                        "the round-off spread of the chaotic flow after the impact, which the bounded mean averages",
+                        fmt::format("from {:.4f} to {:.4f}", lowest, highest)));
     const std::string sensorWhy = "P1 as a 10 mm transducer: the wall state over its face (wallPressure)";
     report.add(reported(name, "transducer first peak, T 2.4-3.2", sensor.firstPeak, ref.firstPeak, sensorWhy));
     report.add(reported(name, "transducer quasi-static mean, T 3.3-5", sensor.quasiStatic, ref.quasiStatic, sensorWhy));
