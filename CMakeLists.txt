@@ -29,8 +29,15 @@ find_package(VTK 9 REQUIRED COMPONENTS CommonCore CommonDataModel CommonTransfor
              FiltersCore FiltersGeneral FiltersSources)
 
 add_compile_options(-Wall -Wextra)
+# The pair loops' `omp simd` reductions (no OpenMP runtime: TBB runs the threads). Sluice neither reads errno
+# nor traps floating-point exceptions; assuming so lets GCC turn the branches of a pair's arithmetic (the
+# limiter, sqrt) into selects, without which those loops do not vectorise. Results stay IEEE arithmetic.
+add_compile_options(-fopenmp-simd -fno-math-errno -fno-trapping-math)
+# The instruction set of a Release build: this machine's own by default (the pair loops gain from FMA and the
+# wider vectors); a binary to run elsewhere, a Debian package, names a baseline such as x86-64-v2.
+set(SLUICE_MARCH x86-64-v3 CACHE STRING "-march of a Release build (native, x86-64-v2, x86-64-v3, ...)")
 if(CMAKE_BUILD_TYPE STREQUAL "Release")
-  add_compile_options(-march=x86-64-v2)
+  add_compile_options(-march=${SLUICE_MARCH})
 endif()
 
 execute_process(COMMAND git describe --always --dirty WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}

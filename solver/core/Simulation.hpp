@@ -75,8 +75,8 @@ public:
     // The equation of state of each fluid, and of particle i (by its material).
     const std::vector<EquationOfState>& equationsOfState() const { return eos_; }
     // With one fluid no material is read (the pair loops are compiled apart for it: OneFluid).
-    const EquationOfState& eosOf(std::size_t i) const { return fluidStates().of(i); }
-    FluidStates fluidStates() const { return {eos_.data(), eos_.size() > 1 ? particles_.material.data() : nullptr}; }
+    const EquationOfState& eosOf(std::size_t i) const { return eos_[eos_.size() > 1 ? particles_.material[i] : 0]; }
+    FluidStates fluidStates() const { return FluidStates::make(eos_, particles_.material.data()); }
     const CaseSetup& setup() const { return setup_; }
     std::vector<Vec<D>>& priorAcceleration() { return accPrior_; }
     std::vector<double>& scratch() { return scratch_; }

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <vector>
 
 namespace sluice {
 
@@ -59,8 +60,19 @@ private:
 struct FluidStates {
     const EquationOfState* eos = nullptr;       // one per fluid
     const std::int32_t* material = nullptr;     // per particle; null with one fluid
+    double sharedSoundSpeed = 0;                // c0 where every fluid is linear with the same c0, else 0
 
+    // The states of `fluids`, for particles of the materials given.
+    static FluidStates make(const std::vector<EquationOfState>& fluids, const std::int32_t* material) {
+        double c0 = fluids.front().c0();
+        for (const auto& f : fluids)
+            if (f.type() != EosType::linear || f.c0() != c0) c0 = 0;
+        return {fluids.data(), fluids.size() > 1 ? material : nullptr, c0};
+    }
     const EquationOfState& of(std::size_t i) const { return material ? eos[material[i]] : *eos; }
+    // The sound speed where it is one constant, whatever the particle, else 0: the pair loops then read no EOS,
+    // and several equal fluids sum as one does, to the bit.
+    double constantSoundSpeed() const { return sharedSoundSpeed; }
 };
 
 // One fluid, as the pair loops are compiled for it apart: no test and no lookup per pair (a tenth of the pair
@@ -69,6 +81,7 @@ struct OneFluid {
     const EquationOfState* eos = nullptr;
 
     const EquationOfState& of(std::size_t) const { return *eos; }
+    double constantSoundSpeed() const { return eos->type() == EosType::linear ? eos->c0() : 0.0; }
 };
 
 } // namespace sluice

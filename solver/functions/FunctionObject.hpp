@@ -38,8 +38,8 @@ public:
     const CaseSetup& setup() const { return setup_; }          // physics (gravity, rho0, EOS, walls), schemes, dx
     const std::vector<RigidBodyState>& bodies() const { return bodies_; }   // the floating bodies' states
     // The equation of state of fluid particle i's fluid.
-    const EquationOfState& eosOf(std::size_t i) const { return fluidStates().of(i); }
-    FluidStates fluidStates() const { return {eos_.data(), eos_.size() > 1 ? particles_.material.data() : nullptr}; }
+    const EquationOfState& eosOf(std::size_t i) const { return eos_[eos_.size() > 1 ? particles_.material[i] : 0]; }
+    FluidStates fluidStates() const { return FluidStates::make(eos_, particles_.material.data()); }
     const Vec<D>& gravity() const { return gravity_; }
     // Fluid rows with their fluid and wall neighbours within the kernel support.
     const NeighbourSearch<D>& neighbours() const;

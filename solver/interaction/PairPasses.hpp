@@ -27,20 +27,38 @@ template <int D, class Fluids = FluidStates> struct PairInputs {
     Vec<D> gravity = Vec<D>::Zero();        // for the hydrostatic part of the continuity's pressure difference
 };
 
+// A pair's geometry as plain numbers, the form the fluid-neighbour loops read: GCC vectorises a loop over
+// these, and not one that copies an Eigen vector per pair.
+template <int D> struct PairNumbers {
+    double e[D];
+    double r, dW;
+};
+
 // Geometry computed once per advection step (Zhang's frozen pair geometry), stored in single precision: the
 // pair loops stream the cache twice per acoustic step, and half the bytes is half the memory traffic. The
 // rounding (1e-7 relative) is symmetric in i and j, so momentum stays conserved to round-off.
 template <int D> struct CompactGeometry {
-    Eigen::Matrix<float, D, 1> e;
+    float e[D];
     float r, dW;
-    static CompactGeometry from(const PairGeometry<D>& g) { return {g.e.template cast<float>(), float(g.r), float(g.dW)}; }
+    static CompactGeometry from(const PairGeometry<D>& g) {
+        CompactGeometry c{{}, float(g.r), float(g.dW)};
+        for (int d = 0; d < D; ++d) c.e[d] = float(g.e[d]);
+        return c;
+    }
 };
 
 template <int D> struct CachedGeometry {
     const CompactGeometry<D>* cache;
-    PairGeometry<D> operator()(std::size_t, std::size_t k, std::uint32_t) const {
-        const CompactGeometry<D>& g = cache[k];
-        return {g.e.template cast<double>(), double(g.r), double(g.dW)};
+    PairNumbers<D> numbers(std::size_t, std::size_t k, std::uint32_t) const {
+        const CompactGeometry<D>& c = cache[k];
+        PairNumbers<D> g;   // member by member: an aggregate initialiser would copy e as a block
+        for (int d = 0; d < D; ++d) g.e[d] = c.e[d];
+        g.r = c.r, g.dW = c.dW;
+        return g;
+    }
+    PairGeometry<D> operator()(std::size_t i, std::size_t k, std::uint32_t j) const {
+        const PairNumbers<D> g = numbers(i, k, j);
+        return {Eigen::Map<const Vec<D>>(g.e), g.r, g.dW};
     }
 };
 
@@ -52,7 +70,22 @@ template <int D, bool Periodic> struct LiveGeometry {
     PairGeometry<D> operator()(std::size_t i, std::size_t, std::uint32_t j) const {
         return pairGeometry(Periodic ? box->separation(pos[i], pos[j]) : Vec<D>(pos[i] - pos[j]), *kernel);
     }
+    PairNumbers<D> numbers(std::size_t i, std::size_t k, std::uint32_t j) const {
+        const PairGeometry<D> g = (*this)(i, k, j);
+        PairNumbers<D> n;
+        for (int d = 0; d < D; ++d) n.e[d] = g.e[d];
+        n.r = g.r, n.dW = g.dW;
+        return n;
+    }
 };
+
+// Calls `loop(soundSpeed)` with the fluid neighbours' sound speed, soundSpeed(j, rho_j): the constant c0 where
+// every particle has one linear EOS, read once, so that the loop holds no branch; else each particle's own.
+template <class Fluids, class Loop> inline auto withSoundSpeed(const Fluids& fluids, Loop&& loop) {
+    if (const double c0 = fluids.constantSoundSpeed(); c0 > 0)
+        return loop([c0](std::uint32_t, double) { return c0; });
+    return loop([&fluids](std::uint32_t j, double rho) { return fluids.of(j).soundSpeed(rho); });
+}
 
 // dv_i/dt = a_prior_i + sum_j V_j P_ij / rho_i W'(r) e_ij
 template <int D, class Fluids, class Scheme, class Geometry>
@@ -62,14 +95,32 @@ inline Vec<D> momentum(const PairInputs<D, Fluids>& in, const Scheme& scheme, co
     const std::uint32_t* list = ns.neighbours();
     const Vec<D> vi = P.vel[i];
     const PairState L{P.rho[i], P.p[i], in.eos.of(i).soundSpeed(P.rho[i])};
-    Vec<D> sum = Vec<D>::Zero();
-    for (std::size_t k = ns.rowBegin(i), end = ns.wallBegin(i); k < end; ++k) {
-        const std::uint32_t j = list[k];
-        const auto& g = geometry(i, k, j);
-        const PairState R{P.rho[j], P.p[j], in.eos.of(j).soundSpeed(P.rho[j])};
-        const double UL = vi.dot(g.e), UR = P.vel[j].dot(g.e);
-        sum += (in.volume[j] * scheme.P(L, R, UL, UR, g.r) * g.dW) * g.e;
-    }
+    // The fluid neighbours, in plain numbers with a sum per component, vectorised: the order of the sum is fixed
+    // per particle whatever the thread count.
+    const double *vel = P.vel.data()->data(), *rho = P.rho.data(), *p = P.p.data(), *volume = in.volume;
+    const std::size_t fluidEnd = ns.wallBegin(i);
+    // Local copies: then their members are known not to change in the loop, and the limiter's test is a select.
+    const Geometry geo = geometry;
+    const Scheme sch = scheme;
+    Vec<D> sum = withSoundSpeed(in.eos, [&](const auto& soundSpeed) {
+        double s0 = 0, s1 = 0, s2 = 0;
+#pragma omp simd reduction(+ : s0, s1, s2)
+        for (std::size_t k = ns.rowBegin(i); k < fluidEnd; ++k) {
+            const std::uint32_t j = list[k];
+            const PairNumbers<D> g = geo.numbers(i, k, j);
+            const PairState R{rho[j], p[j], soundSpeed(j, rho[j])};
+            double UL = 0, UR = 0;
+            for (int d = 0; d < D; ++d) UL += vi[d] * g.e[d], UR += vel[D * j + d] * g.e[d];
+            const double f = volume[j] * sch.P(L, R, UL, UR, g.r) * g.dW;
+            s0 += f * g.e[0];
+            s1 += f * g.e[1];
+            if constexpr (D == 3) s2 += f * g.e[2];
+        }
+        Vec<D> v;
+        v[0] = s0, v[1] = s1;
+        if constexpr (D == 3) v[2] = s2;
+        return v;
+    });
     for (std::size_t k = ns.wallBegin(i), end = ns.rowEnd(i); k < end; ++k) {
         const std::uint32_t w = list[k];
         const auto& g = geometry(i, k, w);
@@ -94,30 +145,56 @@ inline double continuityPass(const PairInputs<D, Fluids>& in, const Scheme& sche
     const Vec<D> vi = P.vel[i];
     const EquationOfState& eosI = in.eos.of(i);
     const PairState L{P.rho[i], P.p[i], eosI.soundSpeed(P.rho[i])};
-    auto term = [&](const Vec<D>& e, const Vec<D>& vij, double UL, double UR, double J) {
+    double B[D][D] = {};   // B_i, in plain numbers for the vectorised loop
+    if constexpr (Corrected)
+        for (int a = 0; a < D; ++a)
+            for (int b = 0; b < D; ++b) B[a][b] = in.correction[i](a, b);
+    // The pair's term: J, or with B_i, v_ij . B e + (J - (U_L - U_R)) e . B e. Arguments by value: an array
+    // passed by reference would keep the pair's numbers in memory, and the loop would not vectorise.
+    auto term = [&](const PairNumbers<D> g, const auto& vj, double UL, double UR, double J) {
         if constexpr (Corrected) {
-            const Vec<D> Be = in.correction[i] * e;
-            return vij.dot(Be) + (J - (UL - UR)) * e.dot(Be);
+            double vBe = 0, eBe = 0;
+            for (int a = 0; a < D; ++a) {
+                double Be = 0;
+                for (int b = 0; b < D; ++b) Be += B[a][b] * g.e[b];
+                vBe += (vi[a] - vj[a]) * Be, eBe += g.e[a] * Be;
+            }
+            return vBe + (J - (UL - UR)) * eBe;
         } else {
             return J;
         }
     };
-    double sum = 0;
-    for (std::size_t k = ns.rowBegin(i), end = ns.wallBegin(i); k < end; ++k) {
-        const std::uint32_t j = list[k];
-        const auto& g = geometry(i, k, j);
-        const double hydrostatic = eosI.rho0() * g.r * in.gravity.dot(g.e);   // p_j - p_i at rest
-        const PairState R{P.rho[j], P.p[j] - hydrostatic, in.eos.of(j).soundSpeed(P.rho[j])};
-        const double UL = vi.dot(g.e), UR = P.vel[j].dot(g.e);
-        sum += in.volume[j] * term(g.e, vi - P.vel[j], UL, UR, scheme.J(L, R, UL, UR)) * g.dW;
-    }
+    // The fluid neighbours, vectorised as in the momentum pass.
+    const double *vel = P.vel.data()->data(), *rho = P.rho.data(), *p = P.p.data(), *volume = in.volume;
+    const std::size_t fluidEnd = ns.wallBegin(i);
+    const Geometry geo = geometry;
+    const Scheme sch = scheme;
+    double rho0g[D];   // rho0 g: p_j - p_i at rest is rho0 g . (x_j - x_i) = rho0 r g . e
+    for (int d = 0; d < D; ++d) rho0g[d] = eosI.rho0() * in.gravity[d];
+    double sum = withSoundSpeed(in.eos, [&](const auto& soundSpeed) {
+        double s = 0;
+#pragma omp simd reduction(+ : s)
+        for (std::size_t k = ns.rowBegin(i); k < fluidEnd; ++k) {
+            const std::uint32_t j = list[k];
+            const PairNumbers<D> g = geo.numbers(i, k, j);
+            double UL = 0, UR = 0, hydrostatic = 0, vj[D];
+            for (int d = 0; d < D; ++d) {
+                vj[d] = vel[D * j + d];
+                UL += vi[d] * g.e[d], UR += vj[d] * g.e[d], hydrostatic += rho0g[d] * g.e[d];
+            }
+            const PairState R{rho[j], p[j] - hydrostatic * g.r, soundSpeed(j, rho[j])};
+            s += volume[j] * term(g, vj, UL, UR, sch.J(L, R, UL, UR)) * g.dW;
+        }
+        return s;
+    });
     for (std::size_t k = ns.wallBegin(i), end = ns.rowEnd(i); k < end; ++k) {
         const std::uint32_t w = list[k];
-        const auto& g = geometry(i, k, w);
+        const PairNumbers<D> g = geometry.numbers(i, k, w);
+        const Vec<D> e = Eigen::Map<const Vec<D>>(g.e);
         const Vec<D> mirrored = in.wall.velocity(i, w, vi);
-        const double UL = vi.dot(g.e), UR = mirrored.dot(g.e);
-        const PairState R{in.wall.state(i, w, L, g.e, g.r).rho, L.p, L.c};
-        sum += in.volume[w] * term(g.e, vi - mirrored, UL, UR, scheme.J(L, R, UL, UR)) * g.dW;
+        const double UL = vi.dot(e), UR = mirrored.dot(e);
+        const PairState R{in.wall.state(i, w, L, e, g.r).rho, L.p, L.c};
+        sum += in.volume[w] * term(g, mirrored, UL, UR, scheme.J(L, R, UL, UR)) * g.dW;
     }
     return -L.rho * sum;
 }
