@@ -15,6 +15,8 @@
 
 #include <fmt/format.h>
 
+#include <cmath>
+
 namespace sluice {
 
 template <int D> class ParticleCollisions : public Effect<D> {
@@ -40,7 +42,12 @@ public:
                 Vec<D> dv = Vec<D>::Zero();
                 ns.forEachNeighbour(i, P.pos, Row::all, [&](const Neighbour<D>& nb) {
                     const std::uint32_t j = nb.j;
-                    const double r = nb.d.norm();
+                    // Most pairs are too far apart to meet within dt: r >= reach + |v_ij| dt rules a collision out,
+                    // and r^2 >= 2.5 (reach^2 + |v_ij|^2 dt^2) implies it (with 25 % to spare over rounding, as
+                    // (a + b)^2 <= 2 (a^2 + b^2)), without a square root.
+                    const double r2 = nb.d.squaredNorm();
+                    if (r2 >= 2.5 * (reach * reach + (P.vel[i] - P.vel[j]).squaredNorm() * dt * dt)) return;
+                    const double r = std::sqrt(r2);
                     if (r == 0) return;
                     const Vec<D> n = nb.d / r;
                     const double approach = -(P.vel[i] - P.vel[j]).dot(n);
