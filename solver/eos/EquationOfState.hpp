@@ -64,7 +64,7 @@ struct FluidStates {
 
     // The states of `fluids`, for particles of the materials given.
     static FluidStates make(const std::vector<EquationOfState>& fluids, const std::int32_t* material) {
-        double c0 = fluids.front().c0();
+        double c0 = fluids.empty() ? 0.0 : fluids.front().c0();
         for (const auto& f : fluids)
             if (f.type() != EosType::linear || f.c0() != c0) c0 = 0;
         return {fluids.data(), fluids.size() > 1 ? material : nullptr, c0};

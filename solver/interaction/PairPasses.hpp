@@ -99,7 +99,7 @@ inline Vec<D> momentum(const PairInputs<D, Fluids>& in, const Scheme& scheme, co
     // per particle whatever the thread count.
     const double *vel = P.vel.data()->data(), *rho = P.rho.data(), *p = P.p.data(), *volume = in.volume;
     const std::size_t fluidEnd = ns.wallBegin(i);
-    // Local copies: then their members are known not to change in the loop, and the limiter's test is a select.
+    // Local copies: their members are then known not to change in the loop, which the vectoriser needs.
     const Geometry geo = geometry;
     const Scheme sch = scheme;
     Vec<D> sum = withSoundSpeed(in.eos, [&](const auto& soundSpeed) {
