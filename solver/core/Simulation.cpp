@@ -110,6 +110,7 @@ Simulation<D>::Simulation(const CaseSetup& setup, Particles<D> particles, const 
     skin_ = neighbours_.cutoff() - kernel_.support();
     accPrior_.assign(particles_.nFluid, Vec<D>::Zero());
     for (int k = 0; k < D; ++k) gravity_[k] = setup.physics.gravity[k];
+    wallOmega_.assign(setup_.physics.walls.size(), Eigen::Vector3d::Zero());
     for (auto& e : effects_) e->initialise(*this);
     bodyOfWall_.assign(setup_.physics.walls.size(), -1);
     for (std::size_t b = 0; b < bodies_.size(); ++b) {

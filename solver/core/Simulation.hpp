@@ -81,6 +81,10 @@ public:
     std::vector<Vec<D>>& priorAcceleration() { return accPrior_; }
     std::vector<double>& scratch() { return scratch_; }
     std::vector<RigidBodyState>& mutableBodies() { return bodies_; }
+    // Per wall body, its angular velocity (rad/s; about z in 2-D), which the effect that moves the body sets with
+    // its particles' velocity (zero for a body that stays): the no-slip viscous mirror reads it.
+    const std::vector<Eigen::Vector3d>& wallAngularVelocity() const { return wallOmega_; }
+    std::vector<Eigen::Vector3d>& mutableWallAngularVelocity() { return wallOmega_; }
     // Per body, the reaction to the wall terms of the last momentum pass (respondToFluid reads it).
     const std::vector<BodyLoad>& bodyLoads() const { return bodyLoads_; }
     // The fluid particles with a floating body's particle in their support, as the neighbour lists last found.
@@ -128,6 +132,7 @@ private:
     double wallSpeed_ = 0;                     // the fastest wall particle (Effect::maxWallSpeed)
     std::vector<RigidBodyState> bodies_;
     std::vector<int> bodyOfWall_;              // per wall body: its entry in bodies_, or -1
+    std::vector<Eigen::Vector3d> wallOmega_;   // per wall body
     std::vector<std::uint32_t> nearBodies_;    // the fluid particles with a floating body's particle in support
     std::vector<BodyLoad> bodyLoads_;
     StepStatistics stats_;

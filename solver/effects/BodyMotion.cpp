@@ -1,8 +1,8 @@
 // Wall bodies that move as their `motion` prescribes (motion/RigidMotion.hpp), for instance
 //   walls: { paddle: { motion: { type: rotating, origin: [0.5, 0.3], rpm: 60, rampTime: 0.5 } } }
 // Every acoustic sub-step [t, t + dt] each moving body carries its particles rigidly from their pose at t to the
-// pose at t + dt, and sets their velocity and acceleration to the motion's at the midpoint t + dt/2, where the
-// pair passes take the forces. The wall model reads those (the mirrored velocity, the pressure extrapolation
+// pose at t + dt, and sets their velocity and acceleration (and the body's angular velocity) to the motion's at
+// the midpoint t + dt/2, where the pair passes take the forces. The wall model reads those (the mirrored velocity, the pressure extrapolation
 // with a_w, the no-slip viscous mirror), so the pair loops do not change. Moving the particles by the increment
 // of the pose, rather than from a stored reference position, keeps a restart from a written time bit-exact.
 #include "core/Simulation.hpp"
@@ -56,6 +56,9 @@ private:
             toMid[m] = mid[m].rotation * from[m].rotation.transpose();
             toEnd[m] = to[m].rotation * from[m].rotation.transpose();
         }
+        auto& omega = sim.mutableWallAngularVelocity();
+        for (std::size_t b = 0; b < motionOfBody_.size(); ++b)
+            if (motionOfBody_[b] >= 0) omega[b] = mid[static_cast<std::size_t>(motionOfBody_[b])].omega;
         auto& P = sim.mutableParticles();
         maxSpeed_ = tbb::parallel_reduce(
             tbb::blocked_range<std::size_t>(0, P.size()), 0.0,

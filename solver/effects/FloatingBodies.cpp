@@ -146,12 +146,14 @@ public:
                 if (b < 0 || !noSlip_[static_cast<std::size_t>(P.material[n.j])]) return;
                 const double r = n.d.norm();
                 const double mu = mu_[static_cast<std::size_t>(P.material[i])];
+                const RigidBodyState& body = sim.bodies()[static_cast<std::size_t>(b)];
                 Vector3 f = Vector3::Zero(), x = Vector3::Zero();
-                f.template head<D>() = (-P.mass[i] * 2.0 * mu / P.rho[i]) * noSlipViscousSummand(P, i, n.j, r, sim.kernel().dW(r), eps);
+                f.template head<D>() = (-P.mass[i] * 2.0 * mu / P.rho[i]) *
+                                       noSlipViscousSummand(P, i, n.j, r, sim.kernel().dW(r), eps, body.angularVelocity);
                 x.template head<D>() = P.pos[n.j];
                 auto& load = viscous_[static_cast<std::size_t>(b)];
                 load.force += f;
-                load.moment += (x - sim.bodies()[static_cast<std::size_t>(b)].centre).cross(f);
+                load.moment += (x - body.centre).cross(f);
             });
     }
 
@@ -213,6 +215,9 @@ private:
             drift(bodies[b], h);
             turn[b] = (bodies[b].orientation * before.conjugate()).toRotationMatrix();
         }
+        auto& omega = sim.mutableWallAngularVelocity();
+        for (std::size_t wall = 0; wall < bodyOfWall_.size(); ++wall)
+            if (bodyOfWall_[wall] >= 0) omega[wall] = bodies[static_cast<std::size_t>(bodyOfWall_[wall])].angularVelocity;
         auto& P = sim.mutableParticles();
         maxSpeed_ = tbb::parallel_reduce(
             tbb::blocked_range<std::size_t>(0, P.size()), 0.0,

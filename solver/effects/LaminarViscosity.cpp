@@ -1,5 +1,5 @@
 // Laminar viscosity (Morris et al. 1997): dv_i/dt += 2 mu / rho_i sum_j V_j v_ij / (r + 0.01 h) W'(r), with
-// the mirrored wall velocity 2 v_w - v_i for no-slip walls. Computed once per advection step into the prior
+// the mirrored wall velocity 2 v_w - v_i for no-slip walls (v_w midway between the two: WallModel.hpp). Computed once per advection step into the prior
 // acceleration, so its time-step limit h^2/nu enters the advection step.
 #include "core/Simulation.hpp"
 
@@ -33,6 +33,7 @@ public:
         const auto& ns = sim.neighbours();
         const auto& W = sim.kernel();
         const double eps = 0.01 * W.h();
+        const auto& omega = sim.wallAngularVelocity();
         auto& acc = sim.priorAcceleration();
         tbb::parallel_for(tbb::blocked_range<std::size_t>(0, P.nFluid), [&](const auto& range) {
             for (std::size_t i = range.begin(); i != range.end(); ++i) {
@@ -41,7 +42,7 @@ public:
                     const std::uint32_t j = n.j;
                     if (n.wall && !noSlip_[P.material[j]]) return;
                     const double r = n.d.norm();
-                    if (n.wall) sum += noSlipViscousSummand(P, i, j, r, W.dW(r), eps);
+                    if (n.wall) sum += noSlipViscousSummand(P, i, j, r, W.dW(r), eps, omega[P.material[j]]);
                     else sum += (P.mass[j] / P.rho[j] * W.dW(r) / (r + eps)) * Vec<D>(P.vel[i] - P.vel[j]);
                 });
                 acc[i] += 2.0 * mu_[static_cast<std::size_t>(P.material[i])] / P.rho[i] * sum;

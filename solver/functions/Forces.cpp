@@ -9,7 +9,8 @@
 // over bodies of F = -M g. The wall state's extrapolation takes gravity as the acceleration without pressure
 // (the solver adds the viscous part, zero at rest), the same during the run and from the written times.
 // The viscous part is the reaction to the no-slip wall term of the laminar viscosity, as LaminarViscosity applies
-// it (WallModel's noSlipViscousSummand): F_v = - sum_i m_i 2 mu_i / rho_i sum_w V_w 2 (v_i - v_w) W' / (r + eps).
+// it (WallModel's noSlipViscousSummand): F_v = - sum_i m_i 2 mu_i / rho_i sum_w V_w 2 (v_i - v_w) W' / (r + eps),
+// v_w the body's velocity midway between i and w (its motion's, or the floating state's, angular velocity).
 // The CSV gives the total, then the pressure part, then the viscous part. Without `body`, every wall body is
 // reported, each in its own file forces_<body>.csv, from one pass over the fluid.
 //   tank: { type: forces, body: tank, CofR: [0, 0], interval: 0.01 }     -> forces.csv
@@ -50,6 +51,10 @@ public:
             for (std::size_t b = 0; b < walls.size(); ++b)
                 bodies_.push_back({walls[b].name, static_cast<int>(b), "forces_" + walls[b].name + ".csv"});
         }
+        for (auto& body : bodies_)
+            if (walls[static_cast<std::size_t>(body.index)].moving)
+                body.motion = readMotion(context.setup->physicsDict.sub("walls").sub(body.name).sub("motion"), D,
+                                         context.setup->caseDir);
         slot_.assign(walls.size(), -1);
         for (std::size_t k = 0; k < bodies_.size(); ++k) slot_[static_cast<std::size_t>(bodies_[k].index)] = static_cast<int>(k);
         CofR_.setZero();
@@ -96,6 +101,8 @@ private:
         const WallModel<D>& walls = s.walls();
         const auto& wallBodies = s.setup().physics.walls;
         const double eps = 0.01 * s.kernel().h();
+        std::vector<Eigen::Vector3d> omega;
+        for (const auto& body : bodies_) omega.push_back(bodyPose(s, body.name, body.motion.get()).omega);
         // The moment of force f at wall particle w about CofR.
         auto moment = [&](std::uint32_t w, const Vec<D>& f) {
             const Vec<D> arm = P.pos[w] - CofR_;
@@ -122,7 +129,8 @@ private:
                         acc.template segment<nMoment>(D) += moment(w, f);
                         const double mu = mu_[static_cast<std::size_t>(P.material[i])];
                         if (!wallBodies[material].noSlip || mu == 0) return;
-                        const Vec<D> fv = (-P.mass[i] * 2.0 * mu / P.rho[i]) * noSlipViscousSummand(P, i, w, g.r, g.dW, eps);
+                        const Vec<D> fv = (-P.mass[i] * 2.0 * mu / P.rho[i]) * noSlipViscousSummand(P, i, w, g.r, g.dW, eps,
+                                                                                          omega[static_cast<std::size_t>(body)]);
                         acc.template segment<D>(nPart) += fv;
                         acc.template segment<nMoment>(nPart + D) += moment(w, fv);
                     });
@@ -140,6 +148,7 @@ private:
         int index;           // in physicalProperties walls, the wall particles' material
         std::string file;
         CsvFile csv{};
+        std::unique_ptr<RigidMotion> motion{};   // a moving body's, for its angular velocity
     };
     std::vector<Body> bodies_;
     std::vector<int> slot_;    // per wall body: its entry in bodies_, or -1

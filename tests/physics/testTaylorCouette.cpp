@@ -95,9 +95,9 @@ Profile taylorCouette(int cellsAcrossGap) {
 } // namespace
 
 // The profile converges to the formula: the error falls at least as the resolution's first power (measured:
-// 9.3 % of omega R1 at (R2 - R1) / dx = 16, 2.6 % at 32, a factor 3.6). The issue's 2 % at two resolutions is not
-// met yet at these resolutions: the largest errors sit next to the cylinders, whose surfaces are lattice
-// staircases; see issue 15's note.
+// 6.4 % of omega R1 at (R2 - R1) / dx = 16, 1.5 % at 32, a factor 4.3; before the no-slip mirror took the turning
+// wall's velocity midway between the pair, 9.3 % and 2.6 %). The issue's 2 % holds at 32, not at 16, and finer
+// is not better yet (2.7 % at 48, 3.3 % at 64): see issue 15's note.
 TEST(TaylorCouette, RotatingInnerCylinderProfileConvergesToTheCouetteSolution) {
     const Profile coarse = taylorCouette(16), fine = taylorCouette(32);
     // The torque per metre of depth, 4 pi mu omega R1^2 R2^2 / (R2^2 - R1^2), against the forces function's moment
@@ -110,5 +110,5 @@ TEST(TaylorCouette, RotatingInnerCylinderProfileConvergesToTheCouetteSolution) {
     EXPECT_GE(coarse.rings, 15);
     EXPECT_GE(fine.rings, 31);
     EXPECT_LT(fine.worst, 0.5 * coarse.worst) << "the error must fall at least as dx";
-    EXPECT_LT(fine.worst, 0.05) << "the fine profile within 5 % of omega R1 (measured 2.6 %)";
+    EXPECT_LT(fine.worst, 0.02) << "the fine profile within 2 % of omega R1 (measured 1.5 %)";
 }

@@ -245,11 +245,12 @@ TEST(BodyMotion, WallParticlesFollowTheirBodysMotionRigidly) {
     }
     EXPECT_EQ(checked, plate0.size());
     EXPECT_GT(t, 0.02) << "the plate must have turned past its ramp";
-    // The time step sees the plate's tips, at omega r = 10 x 0.19 m/s, above the reference speed c0 / 10 = 1 m/s.
+    // The time step sees the plate's tips, at omega r = 10 x 0.19 m/s, above the reference speed c0 / 10 = 1 m/s
+    // (to rounding: the solver takes the tips' speed from their turned positions).
     double reach = 0;
     for (const auto& X : plate0) reach = std::max(reach, (X - Vec<2>(0.5, 0.5)).norm());
     const double tip = 10 * reach;
-    EXPECT_LE(sim.advectionStepSize(), setup.schemes.advectionCFL * sim.kernel().h() / tip);
+    EXPECT_LE(sim.advectionStepSize(), setup.schemes.advectionCFL * sim.kernel().h() / tip * (1 + 1e-12));
 }
 
 TEST(BodyMotion, AWallMovesByItsMotionOrSlidesByItsVelocityNotBoth) {
