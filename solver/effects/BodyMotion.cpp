@@ -2,9 +2,10 @@
 //   walls: { paddle: { motion: { type: rotating, origin: [0.5, 0.3], rpm: 60, rampTime: 0.5 } } }
 // Every acoustic sub-step [t, t + dt] each moving body carries its particles rigidly from their pose at t to the
 // pose at t + dt, and sets their velocity and acceleration (and the body's angular velocity) to the motion's at
-// the midpoint t + dt/2, where the pair passes take the forces. The wall model reads those (the mirrored velocity, the pressure extrapolation
-// with a_w, the no-slip viscous mirror), so the pair loops do not change. Moving the particles by the increment
-// of the pose, rather than from a stored reference position, keeps a restart from a written time bit-exact.
+// the midpoint t + dt/2, where the pair passes take the forces. The wall model reads those (the mirrored
+// velocity, the pressure extrapolation with a_w, the no-slip viscous mirror), so the pair loops do not change.
+// Moving the particles by the increment of the pose, rather than from a stored reference position, keeps a
+// restart from a written time bit-exact.
 #include "core/Simulation.hpp"
 #include "motion/RigidMotion.hpp"
 

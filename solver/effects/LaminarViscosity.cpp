@@ -1,6 +1,7 @@
 // Laminar viscosity (Morris et al. 1997): dv_i/dt += 2 mu / rho_i sum_j V_j v_ij / (r + 0.01 h) W'(r), with
-// the mirrored wall velocity 2 v_w - v_i for no-slip walls (v_w midway between the two: WallModel.hpp). Computed once per advection step into the prior
-// acceleration, so its time-step limit h^2/nu enters the advection step.
+// the mirrored wall velocity 2 v_w - v_i for no-slip walls (v_w midway between the two: WallModel.hpp).
+// Computed once per advection step into the prior acceleration, so its time-step limit h^2/nu enters the
+// advection step.
 #include "core/Simulation.hpp"
 
 #include <tbb/blocked_range.h>

@@ -129,8 +129,8 @@ private:
                         acc.template segment<nMoment>(D) += moment(w, f);
                         const double mu = mu_[static_cast<std::size_t>(P.material[i])];
                         if (!wallBodies[material].noSlip || mu == 0) return;
-                        const Vec<D> fv = (-P.mass[i] * 2.0 * mu / P.rho[i]) * noSlipViscousSummand(P, i, w, g.r, g.dW, eps,
-                                                                                          omega[static_cast<std::size_t>(body)]);
+                        const Eigen::Vector3d& turning = omega[static_cast<std::size_t>(body)];
+                        const Vec<D> fv = (-P.mass[i] * 2.0 * mu / P.rho[i]) * noSlipViscousSummand(P, i, w, g.r, g.dW, eps, turning);
                         acc.template segment<D>(nPart) += fv;
                         acc.template segment<nMoment>(nPart + D) += moment(w, fv);
                     });
