@@ -10,6 +10,7 @@ add_executable(unitTests
   unit/testParticleCollisions.cpp
   unit/testWallFriction.cpp
   unit/testRigidMotion.cpp
+  unit/testMovingFrame.cpp
   unit/testFloatingBodies.cpp
   unit/testDict.cpp
   unit/testTimeDirectory.cpp
@@ -30,6 +31,7 @@ add_executable(physicsTests
   physics/testPostProcess.cpp
   physics/testStabilityMonitors.cpp
   physics/testBodyForceTable.cpp
+  physics/testSloshingFrames.cpp
   physics/testStokesSecondProblem.cpp
   physics/testTaylorCouette.cpp
   physics/testFloatingBox.cpp

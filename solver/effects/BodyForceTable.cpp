@@ -1,8 +1,9 @@
 // A body force that varies in time, read from a table: rows t, ax, ay[, az] of a CSV file under constant/,
 // linearly interpolated in t and held at the first and last rows outside the table. This is how nanoFluidX drives
 // a sloshing tank in the tank's own frame: the walls stay where they are and the fluid feels the frame's
-// acceleration reversed (a tank accelerated at A(t) is given -A(t)). It joins the prior acceleration, as gravity
-// does, at the advection step's midpoint, so that the wall pressure's extrapolation sees it too.
+// acceleration reversed (a tank accelerated at A(t) is given -A(t); a tank that turns is movingFrame). It joins
+// the prior acceleration, as gravity does, at the advection step's midpoint, so that the wall pressure's
+// extrapolation sees it too.
 //   effects: { bodyForceTable: { file: constant/acceleration.csv } }
 #include "case/TimeTable.hpp"
 #include "core/Simulation.hpp"
@@ -54,7 +55,8 @@ private:
 namespace {
 const RegisterEffect<BodyForceTable> registered{{
     .name = "bodyForceTable",
-    .description = "a time-dependent body force from a CSV table t, ax, ay[, az] (a sloshing tank in its own frame)",
+    .description = "a time-dependent body force from a CSV table t, ax, ay[, az] (a tank that is shaken without turning, in its "
+                   "own frame)",
     .home = EffectHome::physicalProperties,
     .keys = {{"file", "", "the table, relative to the case directory (constant/acceleration.csv)"}}}};
 }

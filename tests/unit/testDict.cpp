@@ -251,7 +251,7 @@ TEST_F(CaseDirectory, BodyForceTableErrors) {
               "constant/physicalProperties:7: key 'effects.bodyForceTable.scale': unknown key; valid keys: file");
     EXPECT_EQ(tableError("effects:\n  bodyForce: { file: constant/acceleration.csv }\n", ""),
               "constant/physicalProperties:7: key 'effects.bodyForce': unknown effect 'bodyForce'; effects with a "
-              "dictionary here: bodyForceTable (sluice -listEffects lists every effect)");
+              "dictionary here: bodyForceTable, movingFrame (sluice -listEffects lists every effect)");
 }
 
 TEST_F(CaseDirectory, FrictionWallsSlip) {
