@@ -110,6 +110,7 @@ Simulation<D>::Simulation(const CaseSetup& setup, Particles<D> particles, const 
     skin_ = neighbours_.cutoff() - kernel_.support();
     accPrior_.assign(particles_.nFluid, Vec<D>::Zero());
     for (int k = 0; k < D; ++k) gravity_[k] = setup.physics.gravity[k];
+    hydrostaticGravity_ = gravity_;
     wallOmega_.assign(setup_.physics.walls.size(), Eigen::Vector3d::Zero());
     for (auto& e : effects_) e->initialise(*this);
     bodyOfWall_.assign(setup_.physics.walls.size(), -1);
@@ -318,6 +319,7 @@ template <int D> void Simulation<D>::advance(double tStop, const std::function<v
     for (auto& e : effects_) e->applyWallStress(*this, step);
     freezeGeometry();
     forEach(particles_.nFluid, [&](std::size_t i) { accPrior_[i].setZero(); });
+    hydrostaticGravity_ = gravity_;
     for (auto& e : effects_) e->addBodyForce(*this, step);
     for (auto& e : effects_) e->addViscousForce(*this, step);
 
@@ -356,7 +358,7 @@ void Simulation<D>::acousticStep(double dt, const Geometry& geometry, const Flui
     const std::size_t n = P.nFluid;
     const WallModel<D, Fluids> walls{&P, fluids, accPrior_.data(), setup_.hasWalls ? wallNormal_.data() : nullptr};
     const PairInputs<D, Fluids> in{P, volume_.data(), accPrior_.data(), neighbours_, fluids, walls,
-                                   setup_.schemes.divergenceCorrection ? correction_.data() : nullptr, gravity_};
+                                   setup_.schemes.divergenceCorrection ? correction_.data() : nullptr, hydrostaticGravity_};
 
     forEach(n, [&](std::size_t i) {
         P.rho[i] += 0.5 * dt * P.drho[i];

@@ -79,6 +79,9 @@ public:
     FluidStates fluidStates() const { return FluidStates::make(eos_, particles_.material.data()); }
     const CaseSetup& setup() const { return setup_; }
     std::vector<Vec<D>>& priorAcceleration() { return accPrior_; }
+    // The uniform acceleration that still water balances, which the continuity pass's hydrostatic correction
+    // takes: gravity, to which an effect that adds a uniform body force may add its own in addBodyForce.
+    Vec<D>& hydrostaticGravity() { return hydrostaticGravity_; }
     std::vector<double>& scratch() { return scratch_; }
     std::vector<RigidBodyState>& mutableBodies() { return bodies_; }
     // Per wall body, its angular velocity (rad/s; about z in 2-D), which the effect that moves the body sets with
@@ -120,6 +123,7 @@ private:
     std::vector<double> volume_;         // m / rho, updated with rho
     std::vector<Vec<D>> accPrior_;       // acceleration without pressure (gravity, viscosity), per advection step
     Vec<D> gravity_;
+    Vec<D> hydrostaticGravity_;          // of the advection step
     std::vector<CompactGeometry<D>> pairCache_;   // frozen mode: the pair geometry of the advection step
     std::vector<Vec<D>> posAtBuild_;           // updated mode: positions the lists were built at
     std::vector<Eigen::Matrix<double, D, D>> correction_;   // divergence correction B_i of the advection step

@@ -6,8 +6,8 @@
 //   dv/dt = f + R^T (g - A) - W' x r - W x (W x r) - 2 W x v,   W = R^T omega, W' = R^T alpha, r = x - origin,
 // with f the fluid's own forces and v the velocity in the frame. Gravity adds g; this effect the rest, at the
 // advection step's midpoint and with the velocities of its start (Coriolis), into the prior acceleration, so
-// that the wall pressure's extrapolation sees it as it sees gravity. Positions, velocities, probes and forces
-// are all in the frame.
+// that the wall pressure's extrapolation sees it as it sees gravity; the continuity equation's hydrostatic
+// correction takes the uniform part R^T (g - A). Positions, velocities, probes and forces are all in the frame.
 //   effects: { movingFrame: { motion: { type: oscillatingRotating, origin: [0.45, 0], amplitude: 4, period: 1.6 } } }
 #include "core/Simulation.hpp"
 #include "motion/RigidMotion.hpp"
@@ -34,6 +34,7 @@ public:
         const Mat3 Rt = pose.rotation.transpose();
         const Vec3 uniform = Rt * (gravity_ - pose.acceleration) - gravity_, W = Rt * pose.omega, dW = Rt * pose.alpha;
         const Vec3 origin = pose.origin;
+        sim.hydrostaticGravity() += uniform.template head<D>();
         const auto& P = sim.particles();
         auto& acc = sim.priorAcceleration();
         tbb::parallel_for(tbb::blocked_range<std::size_t>(0, P.nFluid), [&](const auto& range) {

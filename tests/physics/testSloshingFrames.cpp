@@ -52,8 +52,9 @@ std::map<long, std::pair<double, double>> wallHeights(cases::TestCase& c, const 
 
 } // namespace
 
-// The surface is known to a particle spacing, so the bound is one dx (measured: 0.65 dx at most, at 2.3 s, as the
-// water runs up the left wall; under 0.3 dx elsewhere). The rolling tank moves it by 17 dx at the walls.
+// The surface is known to a particle spacing; the bound is half of it (measured: 0.25 dx at most; 0.65 dx while the
+// frame's continuity equation took the world's g in its hydrostatic correction). The roll moves the surface by
+// 17 dx at the walls.
 TEST(SloshingFrames, MovingTankAndTankFrameGiveTheSameSurface) {
     const auto motion = readMotion(Dict::parse("{ type: oscillatingRotating, origin: [0.45, 0], amplitude: 4, "
                                                "period: 1.6295, rampTime: 1.6295 }", "constant/physicalProperties"), 2);
@@ -71,5 +72,5 @@ TEST(SloshingFrames, MovingTankAndTankFrameGiveTheSameSurface) {
     std::cout << fmt::format("largest difference {:.4f} m = {:.2f} dx; the surface moves by up to {:.4f} m at the walls\n",
                              worst, worst / dx, range);
     EXPECT_GT(range, 3 * dx) << "the roll must move the surface at the walls by several spacings";
-    EXPECT_LT(worst, 1.0 * dx);
+    EXPECT_LT(worst, 0.5 * dx);
 }

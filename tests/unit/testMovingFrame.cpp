@@ -1,6 +1,7 @@
 // The moving frame's fictitious accelerations against the motion of a free particle, which is known in the
 // world and so in the frame: seen from a turning frame (gravity turned into the frame, centrifugal and Coriolis
-// terms) and from an oscillating one (the frame's acceleration); and the errors of the entry.
+// terms), from a rolling one (the Euler term too) and from an oscillating one (the frame's acceleration); and the
+// errors of the entry.
 #include "core/Simulation.hpp"
 
 #include <Eigen/Geometry>
@@ -68,6 +69,24 @@ TEST(MovingFrame, FreeFallSeenFromATurningFrame) {
     const Vec<2>& x = sim.particles().pos[0];
     EXPECT_GT(steps, 20);
     std::cout << steps << " advection steps; position error " << (x - expected).norm() / R << " of the radius\n";
+    EXPECT_LT((x - expected).norm(), 0.02 * R) << "at " << x.transpose() << ", expected " << expected.transpose();
+}
+
+// A frame that rolls, theta(t) = 30 deg sin(2 pi t / T) about o, has an angular acceleration, so the Euler term
+// enters with the centrifugal and Coriolis ones: a particle at rest in the world (frame velocity
+// -theta'(0) z x (x0 - o)) must be at o + R(-theta(t)) (x0 - o). Bound as for the uniform turn, 2 % of the radius.
+TEST(MovingFrame, ParticleAtRestInTheWorldSeenFromARollingFrame) {
+    const double amplitude = std::numbers::pi / 6, period = 1, w = 2 * std::numbers::pi / period, R = 0.3, tEnd = 0.75;
+    const Vec<2> o(0.5, 0.5), x0 = o + Vec<2>(R, 0);
+    Simulation<2> sim = lonelyParticle(
+        "dimension: 2\ngravity: [0, 0]\nfluids: { water: { rho0: 1000, Umax: 1, eos: { type: linear, c0: 10 } } }\n"
+        "effects: { movingFrame: { motion: { type: oscillatingRotating, origin: [0.5, 0.5], amplitude: 30, period: 1 } } }\n",
+        x0, Vec<2>(0, -amplitude * w * R));
+    while (sim.time() < tEnd - 1e-12) sim.advance(tEnd);
+    const double theta = amplitude * std::sin(w * sim.time());
+    const Vec<2> expected = o + Eigen::Rotation2Dd(-theta).toRotationMatrix() * (x0 - o);
+    const Vec<2>& x = sim.particles().pos[0];
+    std::cout << "position error " << (x - expected).norm() / R << " of the radius\n";
     EXPECT_LT((x - expected).norm(), 0.02 * R) << "at " << x.transpose() << ", expected " << expected.transpose();
 }
 
