@@ -51,10 +51,7 @@ public:
             for (std::size_t b = 0; b < walls.size(); ++b)
                 bodies_.push_back({walls[b].name, static_cast<int>(b), "forces_" + walls[b].name + ".csv"});
         }
-        for (auto& body : bodies_)
-            if (walls[static_cast<std::size_t>(body.index)].moving)
-                body.motion = readMotion(context.setup->physicsDict.sub("walls").sub(body.name).sub("motion"), D,
-                                         context.setup->caseDir);
+        for (auto& body : bodies_) body.motion = wallMotion(*context.setup, static_cast<std::size_t>(body.index), D);
         slot_.assign(walls.size(), -1);
         for (std::size_t k = 0; k < bodies_.size(); ++k) slot_[static_cast<std::size_t>(bodies_[k].index)] = static_cast<int>(k);
         CofR_.setZero();

@@ -172,8 +172,14 @@ MovingBody readMovingBody(const Dict& entry, const CaseSetup& setup, int dimensi
         entry.fail("body", fmt::format("no moving or floating wall '{}' in constant/physicalProperties; they are: {}",
                                        name, valid.empty() ? "none" : fmt::format("{}", fmt::join(valid, ", "))));
     }
-    if (wall->moving) body.motion = readMotion(setup.physicsDict.sub("walls").sub(name).sub("motion"), dimension, setup.caseDir);
+    body.motion = wallMotion(setup, static_cast<std::size_t>(body.index), dimension);
     return body;
+}
+
+std::unique_ptr<RigidMotion> wallMotion(const CaseSetup& setup, std::size_t wall, int dimension) {
+    const auto& w = setup.physics.walls[wall];
+    if (!w.moving) return nullptr;
+    return readMotion(setup.physicsDict.sub("walls").sub(w.name).sub("motion"), dimension, setup.caseDir);
 }
 
 } // namespace sluice

@@ -153,6 +153,8 @@ struct MovingBody {
     std::unique_ptr<RigidMotion> motion;
 };
 MovingBody readMovingBody(const Dict& entry, const CaseSetup& setup, int dimension);
+// The prescribed motion of wall body `wall` of the case, or null for a wall without one.
+std::unique_ptr<RigidMotion> wallMotion(const CaseSetup& setup, std::size_t wall, int dimension);
 // Where such a body has carried its starting pose at the snapshot's time, with its rates: its motion's pose, or a
 // floating body's state (which a time written before it floated does not hold: then the starting pose, at rest).
 template <int D> RigidPose bodyPose(const Snapshot<D>& s, const std::string& body, const RigidMotion* motion);
