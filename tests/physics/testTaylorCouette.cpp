@@ -3,8 +3,8 @@
 // B = omega R1^2 R2^2 / (R2^2 - R1^2) (laminar, Re = omega R1 (R2 - R1) / nu = 10; e.g. Landau & Lifshitz, Fluid
 // Mechanics, section 18). The walls are the particle lattice near each circle, so a wall's surface is known to
 // about dx/2; the profile is compared in rings one dx wide between the cylinders, once the start is past: a ramp
-// of 0.5 s, several viscous times (R2 - R1)^2 / (pi^2 nu) = 1 s, and the sheared lattice's rearrangement, which
-// moves the profile by up to 2 % of omega R1 until t = 9.
+// of 0.5 s, several viscous times (R2 - R1)^2 / (pi^2 nu) = 1 s, and a slower swing of up to 2 % of omega R1 over
+// t = 5-8 (likely the sheared lattice rearranging).
 // The annulus is closed, so the density is the summation density (densitySummation, the scheme for flows without
 // a free surface). The water expands into the gaps that the lattice leaves along the curved walls: the mean density
 // settles 1.6-2.1 % under rho0 at 32-48 across (3 % at 16), which costs 1600-2100 Pa at c0 = 10 m/s. The
