@@ -59,6 +59,10 @@ struct PhysicalProperties {
 
 // system/sphSchemes
 enum class SchemeType { riemann, weighted };
+// The laminar viscous pair term: Morris et al. (1997), the pair force along v_ij; or central (Monaghan 1997,
+// Cleary 1998), (d + 2) (v_ij . e_ij) e_ij in place of v_ij, the pair force along e_ij, which conserves angular
+// momentum and gives mu (lap v + 2 grad div v).
+enum class ViscousTerm { morris, central };
 enum class GeometryMode { frozen, updated };
 
 struct SphSchemes {
@@ -78,6 +82,7 @@ struct SphSchemes {
     bool dualCriteria = true;           // false: one acoustic step per advection step
     GeometryMode geometry = GeometryMode::frozen;
     int sortEvery = 50;                 // advection steps between reorderings by cell
+    ViscousTerm viscousTerm = ViscousTerm::morris;
 
     static SphSchemes read(const std::filesystem::path& caseDir);
     static SphSchemes parse(const Dict& d);   // the same checks on a dictionary already read

@@ -108,6 +108,7 @@ public:
                                               s.physics.walls[b].name, static_cast<int>(b), D));
         for (const auto& f : s.physics.fluids) mu_.push_back(f.rho0 * f.nu);
         for (const auto& w : s.physics.walls) noSlip_.push_back(w.noSlip);
+        central_ = s.schemes.viscousTerm == ViscousTerm::central;
         for (int k = 0; k < D; ++k) gravity_[k] = s.physics.gravity[static_cast<std::size_t>(k)];
     }
     std::string name() const override { return "floatingBodies"; }
@@ -149,7 +150,8 @@ public:
                 const RigidBodyState& body = sim.bodies()[static_cast<std::size_t>(b)];
                 Vector3 f = Vector3::Zero(), x = Vector3::Zero();
                 f.template head<D>() = (-P.mass[i] * 2.0 * mu / P.rho[i]) *
-                                       noSlipViscousSummand(P, i, n.j, r, sim.kernel().dW(r), eps, body.angularVelocity);
+                                       noSlipViscousSummand(P, i, n.j, r, sim.kernel().dW(r), eps, body.angularVelocity,
+                                                            central_);
                 x.template head<D>() = P.pos[n.j];
                 auto& load = viscous_[static_cast<std::size_t>(b)];
                 load.force += f;
@@ -247,6 +249,7 @@ private:
     std::vector<FloatingSpec> specs_;
     std::vector<int> bodyOfWall_;          // per wall body: its entry in Simulation::bodies, or -1
     std::vector<double> mu_;               // per fluid
+    bool central_ = false;                 // sphSchemes viscousTerm
     std::vector<bool> noSlip_;             // per wall body
     Vector3 gravity_ = Vector3::Zero();
     BodyContact<D> contact_;

@@ -1,7 +1,8 @@
 // Laminar viscosity (Morris et al. 1997): dv_i/dt += 2 mu / rho_i sum_j V_j v_ij / (r + 0.01 h) W'(r), with
-// the mirrored wall velocity 2 v_w - v_i for no-slip walls (v_w midway between the two: WallModel.hpp).
-// Computed once per advection step into the prior acceleration, so its time-step limit h^2/nu enters the
-// advection step.
+// the mirrored wall velocity 2 v_w - v_i for no-slip walls (v_w midway between the two: WallModel.hpp); with
+// sphSchemes `viscousTerm: central`, (d + 2) (v_ij . e) e in place of v_ij (Monaghan 1997, Cleary 1998).
+// Computed once per advection step into the prior acceleration, so its time-step limit enters the advection
+// step: h^2/nu, a third of it for the central form, whose compressive modes see mu (lap + 2 grad div) = 3 mu k^2.
 #include "core/Simulation.hpp"
 
 #include <tbb/blocked_range.h>
@@ -14,7 +15,8 @@ namespace sluice {
 
 template <int D> class LaminarViscosity : public Effect<D> {
 public:
-    LaminarViscosity(const CaseSetup& s, const EffectDict&) : nu_(s.physics.maxViscosity()) {
+    LaminarViscosity(const CaseSetup& s, const EffectDict&) :
+        nu_(s.physics.maxViscosity()), central_(s.schemes.viscousTerm == ViscousTerm::central) {
         for (const auto& f : s.physics.fluids) {
             mu_.push_back(f.rho0 * f.nu);
             names_.push_back(fmt::format("{}: nu = {} m2/s", f.name, f.nu));
@@ -22,11 +24,13 @@ public:
         for (const auto& w : s.physics.walls) noSlip_.push_back(w.noSlip);
     }
     std::string name() const override { return "laminarViscosity"; }
-    std::string parameters() const override { return fmt::format("{}", fmt::join(names_, ", ")); }
+    std::string parameters() const override {
+        return fmt::format("{}; {} pair term", fmt::join(names_, ", "), central_ ? "central (Monaghan-Cleary)" : "Morris");
+    }
 
     double maxAdvectionStep(const Simulation<D>& sim) const override {
         const double h = sim.kernel().h();
-        return sim.setup().schemes.advectionCFL * h * h / nu_;
+        return sim.setup().schemes.advectionCFL * h * h / (central_ ? 3 * nu_ : nu_);
     }
 
     void addViscousForce(Simulation<D>& sim, const StepContext&) override {
@@ -43,8 +47,9 @@ public:
                     const std::uint32_t j = n.j;
                     if (n.wall && !noSlip_[P.material[j]]) return;
                     const double r = n.d.norm();
-                    if (n.wall) sum += noSlipViscousSummand(P, i, j, r, W.dW(r), eps, omega[P.material[j]]);
-                    else sum += (P.mass[j] / P.rho[j] * W.dW(r) / (r + eps)) * Vec<D>(P.vel[i] - P.vel[j]);
+                    if (n.wall) sum += noSlipViscousSummand(P, i, j, r, W.dW(r), eps, omega[P.material[j]], central_);
+                    else sum += (P.mass[j] / P.rho[j] * W.dW(r) / (r + eps)) *
+                                viscousPairVelocity<D>(P.vel[i] - P.vel[j], n.d, r, central_);
                 });
                 acc[i] += 2.0 * mu_[static_cast<std::size_t>(P.material[i])] / P.rho[i] * sum;
             }
@@ -53,6 +58,7 @@ public:
 
 private:
     double nu_;                      // the largest, for the time step
+    bool central_;
     std::vector<double> mu_;         // per fluid; i's own (a mean between phases belongs to the multiphase model)
     std::vector<std::string> names_;
     std::vector<bool> noSlip_;

@@ -10,7 +10,8 @@
 // (the solver adds the viscous part, zero at rest), the same during the run and from the written times.
 // The viscous part is the reaction to the no-slip wall term of the laminar viscosity, as LaminarViscosity applies
 // it (WallModel's noSlipViscousSummand): F_v = - sum_i m_i 2 mu_i / rho_i sum_w V_w 2 (v_i - v_w) W' / (r + eps),
-// v_w the body's velocity midway between i and w (its motion's, or the floating state's, angular velocity).
+// v_w the body's velocity midway between i and w (its motion's, or the floating state's, angular velocity), with
+// (d + 2) (v_iw . e) e in place of v_iw for sphSchemes `viscousTerm: central`.
 // The CSV gives the total, then the pressure part, then the viscous part. Without `body`, every wall body is
 // reported, each in its own file forces_<body>.csv, from one pass over the fluid.
 //   tank: { type: forces, body: tank, CofR: [0, 0], interval: 0.01 }     -> forces.csv
@@ -35,6 +36,7 @@ public:
     Forces(const Dict& entry, const FunctionContext& context) : FunctionObject<D>(entry, context) {
         entry.allowOnly({"type", "body", "CofR", "interval"});
         for (const auto& f : context.setup->physics.fluids) mu_.push_back(f.rho0 * f.nu);
+        central_ = context.setup->schemes.viscousTerm == ViscousTerm::central;
         const auto& walls = context.setup->physics.walls;
         if (entry.has("body")) {
             const auto name = entry.get<std::string>("body");
@@ -127,7 +129,7 @@ private:
                         const double mu = mu_[static_cast<std::size_t>(P.material[i])];
                         if (!wallBodies[material].noSlip || mu == 0) return;
                         const Eigen::Vector3d& turning = omega[static_cast<std::size_t>(body)];
-                        const Vec<D> fv = (-P.mass[i] * 2.0 * mu / P.rho[i]) * noSlipViscousSummand(P, i, w, g.r, g.dW, eps, turning);
+                        const Vec<D> fv = (-P.mass[i] * 2.0 * mu / P.rho[i]) * noSlipViscousSummand(P, i, w, g.r, g.dW, eps, turning, central_);
                         acc.template segment<D>(nPart) += fv;
                         acc.template segment<nMoment>(nPart + D) += moment(w, fv);
                     });
@@ -150,6 +152,7 @@ private:
     std::vector<Body> bodies_;
     std::vector<int> slot_;    // per wall body: its entry in bodies_, or -1
     std::vector<double> mu_;   // per fluid
+    bool central_ = false;     // sphSchemes viscousTerm
     Vec<D> CofR_;
 };
 

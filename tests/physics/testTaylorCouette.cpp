@@ -41,9 +41,10 @@ double meanOf(const cases::TestCase& c, const std::string& name, std::size_t col
     return n ? sum / n : std::nan("");
 }
 
-Profile taylorCouette(int cellsAcrossGap) {
+// viscousTerm: the sphSchemes choice of the laminar pair term, morris or central.
+Profile taylorCouette(int cellsAcrossGap, const std::string& viscousTerm = "morris") {
     const double R1 = 1, R2 = 2, omega = 1, nu = 0.1, dx = (R2 - R1) / cellsAcrossGap, end = 12;
-    cases::TestCase c("hydrostaticTank2D", fmt::format("taylorCouette{}", cellsAcrossGap));
+    cases::TestCase c("hydrostaticTank2D", fmt::format("taylorCouette{}{}", viscousTerm, cellsAcrossGap));
     c.write("constant/physicalProperties",
             fmt::format("dimension: 2\ngravity: [0, 0]\nfluids:\n  water: {{ rho0: 1000, nu: {}, Umax: {}, eos: {{ type: linear, pBackground: 3000 }} }}\n"
                         "walls:\n  inner: {{ motion: {{ type: rotating, origin: [0, 0], omega: {}, rampTime: 0.5 }} }}\n"
@@ -55,7 +56,8 @@ Profile taylorCouette(int cellsAcrossGap) {
                         dx, R2, R1, R2));
     c.write("system/sphSchemes", "interaction: { scheme: riemann, limiter: lowDissipation, eta: 3 }\n"
                                  "kernel: { type: wendlandC2, hOverDx: 1.3 }\ndensityFilter: { type: none }\n"
-                                 "timeStepping: { scheme: dualCriteria }\ndensitySummation: true\n");
+                                 "timeStepping: { scheme: dualCriteria }\ndensitySummation: true\nviscousTerm: " +
+                                     viscousTerm + "\n");
     c.set("system/controlDict", "endTime", fmt::format("{}", end));
     c.set("system/controlDict", "writeInterval", "0.25");
     c.append("system/controlDict", "functions:\n  inner: { type: forces, body: inner, CofR: [0, 0], interval: 0.05 }\n"
@@ -108,4 +110,25 @@ TEST(TaylorCouette, RotatingInnerCylinderProfileConvergesToTheCouetteSolution) {
     EXPECT_LT(coarse.worst, 0.02) << "the profile within 2 % of omega R1 at 32 across (measured 1.2 %)";
     EXPECT_LT(fine.worst, 0.02) << "the profile within 2 % of omega R1 at 48 across (measured 0.3 %)";
     EXPECT_LT(fine.worst, 32.0 / 48.0 * coarse.worst) << "the error must fall at least as dx";
+}
+
+// The torque per metre of depth on each cylinder, 4 pi mu omega R1^2 R2^2 / (R2^2 - R1^2) (the inner one driving,
+// the outer one held), from the forces function, with the central viscous term, whose pair force has no moment
+// (Morris' gives 1294 and 1882 N m/m at 32 and 48 across, 23 % under and 12 % over). Measured 1714 and 1755 at 24
+// across, 1761 and 1744 at 32 (2-5 % over). The bound, 10 %: a wall's surface is known to dx/2, and moving R1 by
+// dx/2 moves the exact torque by (2 / R1 + 2 R1 / (R2^2 - R1^2)) dx/2 = 5.6 % at 24 across. In steady flow the two
+// torques balance, as the fluid's angular momentum does not change (measured within 3 %; bound 5 %). The profile's
+// bound is 3 % here (measured 1.8 % at 24, 0.7 % at 32).
+TEST(TaylorCouette, CentralViscousTermGivesTheCouetteTorque) {
+    const double torque = 4 * std::numbers::pi * 1000 * 0.1 * 1 * 1 * 4 / 3.0;
+    for (const int n : {24, 32}) {
+        const Profile p = taylorCouette(n, "central");
+        std::cout << fmt::format("(R2 - R1) / dx = {}, central viscous term: largest |u_theta - exact| / (omega R1) = "
+                                 "{:.4f}; torque on the inner cylinder {:.1f}, on the outer {:.1f} N m/m, exact -+{:.1f}\n",
+                                 n, p.worst, p.innerTorque, p.outerTorque, torque);
+        EXPECT_NEAR(-p.innerTorque / torque, 1, 0.10) << n << " across";
+        EXPECT_NEAR(p.outerTorque / torque, 1, 0.10) << n << " across";
+        EXPECT_LT(std::abs(p.innerTorque + p.outerTorque) / torque, 0.05) << n << " across";
+        EXPECT_LT(p.worst, 0.03) << n << " across";
+    }
 }
