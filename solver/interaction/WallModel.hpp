@@ -67,6 +67,7 @@ template <int D, class Fluids = FluidStates> struct WallModel {
 // central form's (d + 2) (v_ij . e) e, whose pair force lies along the pair and so has no moment.
 template <int D> inline Vec<D> viscousPairVelocity(const Vec<D>& vij, const Vec<D>& d, double r, bool central) {
     if (!central) return vij;
+    if (r == 0) return Vec<D>::Zero();   // coincident particles: no direction, and W'(0) = 0 in either form
     const Vec<D> e = d / r;
     return (D + 2) * vij.dot(e) * e;
 }
