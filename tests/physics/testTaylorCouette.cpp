@@ -114,7 +114,8 @@ TEST(TaylorCouette, RotatingInnerCylinderProfileConvergesToTheCouetteSolution) {
 
 // The torque per metre of depth on each cylinder, 4 pi mu omega R1^2 R2^2 / (R2^2 - R1^2) (the inner one driving,
 // the outer one held), from the forces function, with the central viscous term, whose pair force has no moment
-// (Morris' gives 1294 and 1882 N m/m at 32 and 48 across, 23 % under and 12 % over). Measured 1714 and 1755 at 24
+// (Morris' gives 1294-1300 N m/m on the inner and 1882-1923 on the outer at 32 and 48 across: 23 % under, 12-15 %
+// over). Measured 1714 and 1755 at 24
 // across, 1761 and 1744 at 32 (2-5 % over). The bound, 10 %: a wall's surface is known to dx/2, and moving R1 by
 // dx/2 moves the exact torque by (2 / R1 + 2 R1 / (R2^2 - R1^2)) dx/2 = 5.6 % at 24 across. In steady flow the two
 // torques balance, as the fluid's angular momentum does not change (measured within 3 %; bound 5 %). The profile's
