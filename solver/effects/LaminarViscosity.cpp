@@ -58,7 +58,7 @@ public:
 
 private:
     double nu_;                      // the largest, for the time step
-    bool central_;
+    bool central_;                   // sphSchemes viscousTerm
     std::vector<double> mu_;         // per fluid; i's own (a mean between phases belongs to the multiphase model)
     std::vector<std::string> names_;
     std::vector<bool> noSlip_;

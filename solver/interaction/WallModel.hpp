@@ -73,21 +73,22 @@ template <int D> inline Vec<D> viscousPairVelocity(const Vec<D>& vij, const Vec<
 }
 
 // No-slip wall particle w's part of fluid particle i's viscous sum (Morris et al. 1997,
-// dv_i/dt += 2 mu_i / rho_i sum_j V_j v_ij W'(r) / (r + eps), or its central form): the mirrored velocity 2 v_w - v_i makes v_iw twice
-// v_i - v_w. v_w is the wall's velocity midway between i and w, where the mirror lies: a body turning at omega
-// moves there at v_w + omega x (x_i - x_w) / 2, faster than at the wall particle, which sits deeper in it (for a
-// body that does not turn the two are the same). LaminarViscosity applies it, and forces reports its reaction.
+// dv_i/dt += 2 mu_i / rho_i sum_j V_j v_ij W'(r) / (r + eps), or its central form): the mirrored velocity
+// 2 v_w - v_i makes v_iw twice v_i - v_w. v_w is the wall's velocity midway between i and w, where the mirror
+// lies: a body turning at omega moves there at v_w + omega x (x_i - x_w) / 2, faster than at the wall particle,
+// which sits deeper in it (for a body that does not turn the two are the same). LaminarViscosity applies it, and forces reports its reaction.
 template <int D>
 inline Vec<D> noSlipViscousSummand(const Particles<D>& P, std::size_t i, std::size_t w, double r, double dW, double eps,
                                    const Eigen::Vector3d& omega, bool central) {
+    const Vec<D> d = P.pos[i] - P.pos[w];
     Vec<D> vw = P.vel[w];
     if (!omega.isZero()) {
         Eigen::Vector3d half = Eigen::Vector3d::Zero();
-        half.head<D>() = 0.5 * (P.pos[i] - P.pos[w]);
+        half.head<D>() = 0.5 * d;
         vw += omega.cross(half).head<D>();
     }
     const Vec<D> viw = 2.0 * (P.vel[i] - vw);
-    return (P.mass[w] / P.rho[w] * dW / (r + eps)) * viscousPairVelocity<D>(viw, P.pos[i] - P.pos[w], r, central);
+    return (P.mass[w] / P.rho[w] * dW / (r + eps)) * viscousPairVelocity<D>(viw, d, r, central);
 }
 
 // n_i = -sum_w grad_i W_iw / |sum_w grad_i W_iw| over the wall neighbours: the wall's normal into the fluid as
