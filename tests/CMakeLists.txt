@@ -35,6 +35,7 @@ add_executable(physicsTests
   physics/testStokesSecondProblem.cpp
   physics/testTaylorCouette.cpp
   physics/testFloatingBox.cpp
+  physics/testStandingWave.cpp
   physics/testWaveMaker.cpp
   physics/testTwoFluids.cpp
   physics/testTestCase.cpp

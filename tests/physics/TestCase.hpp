@@ -62,9 +62,12 @@ public:
         writeSeries(dir_);
     }
 
-    // Writes 0/ and returns the number of fluid particles.
-    template <int D> std::size_t generate() {
+    // Writes 0/ and returns the number of fluid particles; `edit` may set an initial state the generator has no
+    // words for (a velocity field) on the generated particles before they are written.
+    template <int D, class Edit = void (*)(Particles<D>&)>
+    std::size_t generate(Edit edit = [](Particles<D>&) {}) {
         auto generated = generateParticles<D>(dir_);
+        edit(generated.particles);
         writeTimeDirectory<D>(dir_, "0", {{0.0, 0, 0.0, generated.dx}, generated.particles, std::nullopt, {}});
         writeSeries(dir_);
         return generated.particles.nFluid;
