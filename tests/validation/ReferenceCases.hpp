@@ -345,4 +345,66 @@ inline double exact(double y, double t) {
 inline std::vector<channel::Row> profile(const cases::TestCase& c, int n, double t) { return channel::profile(c, L / n, t, exact); }
 } // namespace couette
 
+// ---- SPHERIC 10, sloshing at the low fill: lateral impacts on sensor 1 ------------------------------------------
+// The sloshingTank2D (tank moving) and sloshingTankFrame2D (the tank's frame) tutorials, whose probe sensor1 sits
+// on the left wall at the still level. The experiment (Souto-Iglesias & Botia-Vera, 100 repeats) gives the mean
+// and standard deviation of the raw peak of each of the first four impacts there.
+namespace sloshing {
+
+inline const std::filesystem::path file = dataDir / "spheric_test10_sloshing_parameters.csv";
+inline constexpr double period = 1.6295, firstImpact = 3.8;   // s: the roll's period; the tutorials' first impact
+
+struct Peak {
+    double mean, std;   // mbar
+};
+// The experiment's first four peaks, from the rows exp_first4_peaks_water_lateral_mean_mbar_k (value: the mean;
+// note: "... std S, ...").
+inline std::vector<Peak> experimentPeaks() {
+    std::ifstream in(file);
+    if (!in) throw std::runtime_error("cannot read " + file.string());
+    std::vector<Peak> peaks;
+    const std::string key = "exp_first4_peaks_water_lateral_mean_mbar_";
+    for (std::string line; std::getline(in, line);) {
+        if (line.rfind(key, 0) != 0) continue;
+        const auto comma = line.find(','), stdAt = line.find("std ", comma);
+        if (stdAt == std::string::npos) throw std::runtime_error(file.string() + ": no std in the row " + line);
+        peaks.push_back({std::stod(line.substr(comma + 1)), std::stod(line.substr(stdAt + 4))});
+    }
+    if (peaks.size() != 4) throw std::runtime_error(file.string() + ": expected four impact peaks");
+    return peaks;
+}
+
+struct Impact {
+    double time, peak, mean20ms;   // s, mbar (the raw peak), mbar (the highest 20 ms mean)
+};
+// Sensor 1's pressure (mbar) against time, from a run's probes; a dry sensor (no fluid in reach) reads 0.
+inline std::vector<std::pair<double, double>> sensor(const std::filesystem::path& caseDir) {
+    std::vector<std::pair<double, double>> out;
+    for (const auto& r : readCsv(caseDir / "postProcessing" / "sensor1" / "0" / "probes.csv"))
+        out.emplace_back(r[0], std::isnan(r[1]) ? 0.0 : r[1] / 100);
+    return out;
+}
+// The first four impacts: the highest pressure within a third of a period of firstImpact + (k - 1) T, and the
+// highest mean over 20 ms (centred) in the same window.
+inline std::vector<Impact> impacts(const std::vector<std::pair<double, double>>& p) {
+    std::vector<Impact> out;
+    for (int k = 0; k < 4; ++k) {
+        const double centre = firstImpact + k * period;
+        Impact best{std::nan(""), -1, -1};
+        for (std::size_t i = 0, lo = 0, hi = 0; i < p.size(); ++i) {
+            if (std::abs(p[i].first - centre) > period / 3) continue;
+            while (p[lo].first < p[i].first - 0.01) ++lo;
+            while (hi + 1 < p.size() && p[hi + 1].first <= p[i].first + 0.01) ++hi;
+            double sum = 0;
+            for (std::size_t j = lo; j <= hi; ++j) sum += p[j].second;
+            if (p[i].second > best.peak) best.peak = p[i].second, best.time = p[i].first;
+            best.mean20ms = std::max(best.mean20ms, sum / static_cast<double>(hi - lo + 1));
+        }
+        out.push_back(best);
+    }
+    return out;
+}
+
+} // namespace sloshing
+
 } // namespace sluice::reference

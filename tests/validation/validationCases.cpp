@@ -11,7 +11,9 @@
 //   - dam break 2H x H (Zhou 1999 / Buchner 2002): P1 first-impact time, first peak, quasi-static level, second peak;
 //   - hydrostatic tank: pressure profile against rho g (H - y), residual velocity after settling;
 //   - start-up Poiseuille flow (Morris 1997): velocity profiles against the series solution;
-//   - Taylor-Green, Re = 100: decay rate against -8 pi^2 / Re at three resolutions and three schemes, and its order.
+//   - Taylor-Green, Re = 100: decay rate against -8 pi^2 / Re at three resolutions and three schemes, and its order;
+//   - SPHERIC 10, sloshing at the low fill: sensor 1's first four impact peaks against the experiment's mean and
+//     standard deviation, with the tank moving and in the tank's frame (report only: issue 14's impact peaks).
 #include "ReferenceCases.hpp"
 
 #include <fmt/format.h>
@@ -439,12 +441,71 @@ void couette(Report& report, bool full) {
     channelFlow(report, full, {"Couette start-up (Morris 1997)", "couette", co::L, co::times, co::setUp, co::profile});
 }
 
+// ---- SPHERIC 10: sloshing at the low fill, lateral impacts on sensor 1 ----------------------------------------
+void sphericSloshing(Report& report, bool full) {
+    namespace sl = reference::sloshing;
+    const std::string name = "SPHERIC 10 sloshing, sensor 1";
+    const fs::path dir = report.dir("sphericSloshing");
+    const double dx = full ? 0.003 : 0.006;   // the tutorials' spacing (31 across the fill), or twice it
+    const auto experiment = sl::experimentPeaks();
+    // Why the peaks have no bound yet: they are the impact loads of issue 14.
+    const std::string peakWhy = "the impact peaks' overshoot of issue 14 (as SPHERIC 2's P1 and Buchner's first peak)";
+    const std::vector<std::pair<std::string, std::string>> runs = {{"sloshingTank2D", "tank moving"},
+                                                                   {"sloshingTankFrame2D", "tank frame"}};
+    std::vector<std::vector<sl::Impact>> impacts;
+    std::vector<std::string> plots;
+    for (const auto& [tutorial, frame] : runs) {
+        cases::TestCase c(tutorial, "validation" + tutorial);
+        c.set("system/particleDict", "dx", fmt::format("{}", dx));
+        c.set("system/controlDict", "writeInterval", "9");
+        c.generate<2>();
+        if (!ran(report, c, name, frame, peakWhy)) return;
+        const auto p = sl::sensor(c.dir());
+        const fs::path csvFile = dir / (tutorial + ".csv");
+        std::ofstream csv(csvFile);
+        fmt::print(csv, "# sensor 1 (the left wall at the still level, in the tank's axes), {}: Shepard kernel average "
+                        "over the fluid within 2h (h = 1.3 dx, dx = {} m), every 0.5 ms; 0 where no fluid is in reach\n"
+                        "t,p_mbar\n", frame, dx);
+        for (const auto& [t, mbar] : p) fmt::print(csv, "{:.6g},{:.6g}\n", t, mbar);
+        plots.push_back(fmt::format("'{}' using 1:2 with lines title 'Sluice, {}'", csvFile.string(), frame));
+        impacts.push_back(sl::impacts(p));
+        for (int k = 0; k < 4; ++k) {
+            const auto& i = impacts.back()[static_cast<std::size_t>(k)];
+            const auto& e = experiment[static_cast<std::size_t>(k)];
+            report.add(reported(name, fmt::format("impact {} peak (mbar), {}", k + 1, frame), i.peak, e.mean, peakWhy,
+                                fmt::format("at t = {:.3f} s; the experiment's std {} mbar over 100 repeats", i.time, e.std)));
+            report.add(reported(name, fmt::format("impact {} highest 20 ms mean (mbar), {}", k + 1, frame), i.mean20ms,
+                                e.mean, "the level under the spike, for orientation: the experiment's mean is of raw peaks",
+                                fmt::format("{:.2f} of the experiment's std from its mean", (i.mean20ms - e.mean) / e.std)));
+        }
+    }
+    for (int k = 0; k < 4; ++k) {
+        const auto& moving = impacts[0][static_cast<std::size_t>(k)];
+        const auto& inFrame = impacts[1][static_cast<std::size_t>(k)];
+        report.add(reported(name, fmt::format("impact {}: tank frame minus tank moving, time (ms)", k + 1),
+                            1e3 * (inFrame.time - moving.time), 0,
+                            "one flow seen from two frames, by different terms (moving walls, frame forces); no source gives a tolerance",
+                            fmt::format("peaks {:.1f} and {:.1f} mbar", inFrame.peak, moving.peak)));
+    }
+    std::ofstream points(dir / "experiment.csv");
+    fmt::print(points, "# the experiment's mean and standard deviation of each impact's peak (mbar), drawn at the moving "
+                       "tank's impact times\nt,mean,std\n");
+    for (int k = 0; k < 4; ++k)
+        fmt::print(points, "{:.6g},{:.6g},{:.6g}\n", impacts[0][static_cast<std::size_t>(k)].time,
+                   experiment[static_cast<std::size_t>(k)].mean, experiment[static_cast<std::size_t>(k)].std);
+    plots.push_back(fmt::format("'{}' using 1:2:3 with yerrorbars pt 7 title 'experiment, mean and std'",
+                                (dir / "experiment.csv").string()));
+    plotScript(dir, "sensor1", fmt::format("SPHERIC 10, low fill, water: sensor 1, dx = {} m", dx), "t (s)",
+               "p (mbar)", plots);
+}
+
 } // namespace
 
 int main(int argc, char** argv) {
     const std::vector<std::pair<std::string, void (*)(Report&, bool)>> validations = {
         {"martinMoyce", martinMoyce}, {"lobovsky", lobovsky}, {"buchnerP1", buchner},   {"hydrostatic", hydrostatic},
-        {"poiseuille", poiseuille},   {"couette", couette},     {"taylorGreen", taylorGreen}};
+        {"poiseuille", poiseuille},   {"couette", couette},     {"taylorGreen", taylorGreen},
+        {"sphericSloshing", sphericSloshing}};
     bool full = false;
     fs::path out = "validation";
     std::string only;
@@ -454,7 +515,7 @@ int main(int argc, char** argv) {
         else if (std::strcmp(argv[k], "-cases") == 0 && k + 1 < argc) only = std::string(",") + argv[++k] + ",";
         else {
             fmt::print(stderr, "usage: validationCases [-full] [-out DIR] [-cases martinMoyce,lobovsky,buchnerP1,hydrostatic,"
-                               "poiseuille,couette,taylorGreen]\n");
+                               "poiseuille,couette,taylorGreen,sphericSloshing]\n");
             return 2;
         }
     }
