@@ -9,9 +9,9 @@
 // and over periods 2-6 the phase's drift gives the frequency error and the heights' trend the loss a period.
 // Bounds: the frequency within 1 % of w, and at most 2 % of the height lost a period, so that the wave maker's wave
 // reaches its farthest gauge (4h from the piston, 2.2 periods at the group velocity) within the 5 % of its own
-// bound. Measured: -0.44 % and 0.84 % a period; with the impact cases' kernel (h = 1.3 dx in place of 1.6) +1.5 %
+// bound. Measured: -0.44 % and 0.84 % a period; with the impact cases' kernel (hOverDx 1.3 in place of 1.6) +1.5 %
 // and 2.2 % a period, after a first period that lost 15 % of the height.
-// The height itself is reported, not checked: at h = 1.6 dx it comes out 0.4-0.8 mm above a at a = 2.5, 5 and
+// The height itself is reported, not checked: at hOverDx 1.6 it comes out 0.4-0.8 mm above a at a = 2.5, 5 and
 // 10 mm alike (an excess that does not scale with the wave, gained in the first period; not understood yet).
 #include "TestCase.hpp"
 

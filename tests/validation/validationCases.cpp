@@ -473,7 +473,7 @@ void sphericSloshing(Report& report, bool full) {
             const auto& i = impacts.back()[static_cast<std::size_t>(k)];
             const auto& e = experiment[static_cast<std::size_t>(k)];
             report.add(reported(name, fmt::format("impact {} peak (mbar), {}", k + 1, frame), i.peak, e.mean, peakWhy,
-                                fmt::format("at t = {:.3f} s; the experiment's std {} mbar over 100 repeats", i.time, e.std)));
+                                fmt::format("at t = {:.3f} s; the experiment's std {} mbar over 100 repeats (a secondary analysis of the record)", i.time, e.std)));
             report.add(reported(name, fmt::format("impact {} highest 20 ms mean (mbar), {}", k + 1, frame), i.mean20ms,
                                 e.mean, "the level under the spike, for orientation: the experiment's mean is of raw peaks",
                                 fmt::format("{:.2f} of the experiment's std from its mean", (i.mean20ms - e.mean) / e.std)));
