@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <complex>
 #include <filesystem>
 #include <fstream>
 #include <regex>
@@ -16,6 +17,18 @@
 #include <vector>
 
 namespace sluice::cases {
+
+// The least-squares line y = slope x + intercept through the points (x_k, y_k).
+struct Line {
+    double slope, intercept;
+};
+inline Line leastSquaresLine(const std::vector<double>& x, const std::vector<double>& y) {
+    const double n = static_cast<double>(x.size());
+    double sx = 0, sy = 0, sxx = 0, sxy = 0;
+    for (std::size_t k = 0; k < x.size(); ++k) sx += x[k], sy += y[k], sxx += x[k] * x[k], sxy += x[k] * y[k];
+    const double slope = (n * sxy - sx * sy) / (n * sxx - sx * sx);
+    return {slope, (sy - slope * sx) / n};
+}
 
 class TestCase {
 public:
@@ -92,18 +105,16 @@ public:
     // The least-squares slope of ln max|u| against t over the written times t >= from (a 2-D case), and the
     // number of times it fits: the decay rate of a vortex.
     std::pair<double, int> decayRate(double from) const {
-        double st = 0, sl = 0, stt = 0, stl = 0;
-        int n = 0;
-        for (const auto& [t, name] : times()) {
-            if (t < from - 1e-9) continue;
+        std::vector<double> t, logUmax;
+        for (const auto& [time, name] : times()) {
+            if (time < from - 1e-9) continue;
             const auto state = read<2>(name);
             double umax = 0;
-            for (std::size_t i = 0; i < state.particles.nFluid; ++i) umax = std::max(umax, state.particles.vel[i].norm());
-            const double l = std::log(umax);
-            st += t, sl += l, stt += t * t, stl += t * l;
-            ++n;
+            for (std::size_t i = 0; i < state.particles.nFluid; ++i)
+                umax = std::max(umax, state.particles.vel[i].norm());
+            t.push_back(time), logUmax.push_back(std::log(umax));
         }
-        return {(n * stl - st * sl) / (n * stt - st * st), n};
+        return {leastSquaresLine(t, logUmax).slope, static_cast<int>(t.size())};
     }
 
 private:
@@ -134,6 +145,21 @@ inline std::vector<std::vector<double>> readCsv(const std::filesystem::path& fil
         if (keep) rows.push_back(row);
     }
     return rows;
+}
+
+// The first harmonic at omega of column `column` over from <= t < to (t in column 0): a1 with
+// y - mean = Re(a1) cos(omega t) + Im(a1) sin(omega t), by projection (least squares over whole periods).
+inline std::complex<double> firstHarmonic(const std::vector<std::vector<double>>& rows, std::size_t column,
+                                          double omega, double from, double to) {
+    double mean = 0;
+    int n = 0;
+    for (const auto& r : rows)
+        if (r[0] >= from && r[0] < to) mean += r[column], ++n;
+    mean /= n;
+    std::complex<double> a1 = 0;
+    for (const auto& r : rows)
+        if (r[0] >= from && r[0] < to) a1 += 2.0 / n * (r[column] - mean) * std::polar(1.0, omega * r[0]);
+    return a1;
 }
 
 } // namespace sluice::cases

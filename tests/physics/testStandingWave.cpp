@@ -17,6 +17,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <complex>
 #include <iostream>
@@ -29,17 +30,6 @@ namespace {
 
 constexpr double g = 9.81, depth = 0.2, length = 0.63, amplitude = 0.005, dx = 0.01;
 constexpr int periods = 6;
-
-struct Fit {
-    double slope, intercept;
-};
-Fit leastSquaresLine(const std::vector<double>& x, const std::vector<double>& y) {
-    const double n = static_cast<double>(x.size());
-    double sx = 0, sy = 0, sxx = 0, sxy = 0;
-    for (std::size_t k = 0; k < x.size(); ++k) sx += x[k], sy += y[k], sxx += x[k] * x[k], sxy += x[k] * y[k];
-    const double slope = (n * sxy - sx * sy) / (n * sxx - sx * sx);
-    return {slope, (sy - slope * sx) / n};
-}
 
 } // namespace
 
@@ -86,16 +76,10 @@ TEST(StandingWave, KeepsTheLinearPeriodAndHeight) {
     const auto rows = cases::readCsv(c.dir() / "postProcessing" / "gauge" / "0" / "waterHeight.csv");
     std::vector<double> n, phase, logHeight;
     for (int p = 1; p < periods; ++p) {
-        double mean = 0;
-        int count = 0;
-        for (const auto& r : rows)
-            if (r[0] >= p * period && r[0] < (p + 1) * period) mean += r[1], ++count;
-        ASSERT_GT(count, 100);
-        mean /= count;
-        std::complex<double> a1 = 0;   // eta - mean = Re(a1) cos(w t) + Im(a1) sin(w t)
-        for (const auto& r : rows)
-            if (r[0] >= p * period && r[0] < (p + 1) * period)
-                a1 += 2.0 / count * (r[1] - mean) * std::polar(1.0, omega * r[0]);
+        const double from = p * period, to = (p + 1) * period;
+        const auto inPeriod = [&](const std::vector<double>& r) { return r[0] >= from && r[0] < to; };
+        ASSERT_GT(std::count_if(rows.begin(), rows.end(), inPeriod), 100);
+        const std::complex<double> a1 = cases::firstHarmonic(rows, 1, omega, from, to);
         // eta = -R sin(w t + psi) = -R sin(psi) cos(w t) - R cos(psi) sin(w t)
         const double psi = std::atan2(-a1.real(), -a1.imag());
         n.push_back(p);
@@ -104,12 +88,13 @@ TEST(StandingWave, KeepsTheLinearPeriodAndHeight) {
         std::cout << fmt::format("period {}: height {:.2f} mm (a = {} mm), phase {:.3f} rad\n", p + 1,
                                  1e3 * std::abs(a1), 1e3 * amplitude, phase.back());
     }
-    const double frequencyError = leastSquaresLine(n, phase).slope / (2 * std::numbers::pi);
-    const double lossPerPeriod = 1 - std::exp(leastSquaresLine(n, logHeight).slope);
+    const double frequencyError = cases::leastSquaresLine(n, phase).slope / (2 * std::numbers::pi);
+    const cases::Line heightTrend = cases::leastSquaresLine(n, logHeight);
+    const double lossPerPeriod = 1 - std::exp(heightTrend.slope);
     std::cout << fmt::format("kh = {:.3f}: frequency {:+.2f} % of linear theory's, height lost {:.2f} % a period; "
                              "height {:.2f} mm against a = {} mm (report only)\n",
                              k * depth, 100 * frequencyError, 100 * lossPerPeriod,
-                             1e3 * std::exp(leastSquaresLine(n, logHeight).intercept), 1e3 * amplitude);
+                             1e3 * std::exp(heightTrend.intercept), 1e3 * amplitude);
     EXPECT_LT(std::abs(frequencyError), 0.01);
     EXPECT_LT(lossPerPeriod, 0.02);
 }

@@ -45,18 +45,8 @@ std::vector<double> firstHarmonicHeights(const std::filesystem::path& csv, doubl
     const auto rows = cases::readCsv(csv);
     const double omega = 2 * std::numbers::pi / period, to = from + periods * period;
     std::vector<double> heights;
-    for (std::size_t c = 1; !rows.empty() && c < rows.front().size(); ++c) {
-        double mean = 0;
-        int n = 0;
-        for (const auto& r : rows)
-            if (r[0] >= from && r[0] < to) mean += r[c], ++n;
-        mean /= n;
-        double a = 0, b = 0;
-        for (const auto& r : rows)
-            if (r[0] >= from && r[0] < to)
-                a += (r[c] - mean) * std::cos(omega * r[0]), b += (r[c] - mean) * std::sin(omega * r[0]);
-        heights.push_back(2 * std::hypot(2 * a / n, 2 * b / n));
-    }
+    for (std::size_t c = 1; !rows.empty() && c < rows.front().size(); ++c)
+        heights.push_back(2 * std::abs(cases::firstHarmonic(rows, c, omega, from, to)));
     return heights;
 }
 
