@@ -25,10 +25,11 @@ std::string schemeLine(const SphSchemes& s, double h) {
         s.scheme == SchemeType::riemann
             ? (s.limiter ? fmt::format("riemann, low-dissipation limiter (eta = {})", s.eta) : "riemann, plain acoustic solver")
             : fmt::format("weighted (alpha = {})", s.alpha);
-    return fmt::format("{}{}; kernel {} (h = {:.4g} m); time stepping {}, pair geometry {}",
+    return fmt::format("{}{}; kernel {} (h = {:.4g} m); time stepping {}, pair geometry {}, wall continuity {}",
                        s.preset.empty() ? "" : "preset " + s.preset + ": ", scheme,
                        Kernel::name(s.kernel), h, s.dualCriteria ? "dual-criteria" : "single-criterion",
-                       s.geometry == GeometryMode::frozen ? "frozen per advection step" : "updated per sub-step");
+                       s.geometry == GeometryMode::frozen ? "frozen per advection step" : "updated per sub-step",
+                       s.wallContinuity == WallContinuity::mirrored ? "mirrored" : "kinematic");
 }
 
 // The log's header: the case, the particles, the scheme, the fluids, the effects that run and the functions.

@@ -184,7 +184,7 @@ SphSchemes SphSchemes::fromPreset(const std::string& name) {
 
 SphSchemes SphSchemes::parse(const Dict& d) {
     std::vector<std::string> valid{"preset", "interaction", "kernel", "divergenceCorrection", "timeStepping",
-                                   "pairGeometry", "sortEvery", "viscousTerm"};
+                                   "pairGeometry", "wallContinuity", "sortEvery", "viscousTerm"};
     for (const auto& key : effectKeys(EffectHome::sphSchemes)) valid.push_back(key);   // read by the effects
     d.allowOnly(valid);
     SphSchemes s = d.has("preset") ? fromPreset(d.choice("preset", {"fast", "balanced", "accurate"})) : SphSchemes{};
@@ -217,6 +217,8 @@ SphSchemes SphSchemes::parse(const Dict& d) {
     if (s.acousticCFL > 1.0) t.fail("acousticCFL", fmt::format("{} is above the stability limit 1", s.acousticCFL));
     s.geometry = d.choiceOr("pairGeometry", {"frozen", "updated"}, "frozen") == "frozen" ? GeometryMode::frozen
                                                                                            : GeometryMode::updated;
+    s.wallContinuity = d.choiceOr("wallContinuity", {"mirrored", "kinematic"}, "mirrored") == "mirrored"
+                           ? WallContinuity::mirrored : WallContinuity::kinematic;
     s.viscousTerm = d.choiceOr("viscousTerm", {"morris", "central"}, "morris") == "morris" ? ViscousTerm::morris
                                                                                          : ViscousTerm::central;
     s.sortEvery = d.getOr<int>("sortEvery", 50);

@@ -356,7 +356,8 @@ template <class Geometry, class Fluids>
 void Simulation<D>::acousticStep(double dt, const Geometry& geometry, const Fluids& fluids) {
     auto& P = particles_;
     const std::size_t n = P.nFluid;
-    const WallModel<D, Fluids> walls{&P, fluids, accPrior_.data(), setup_.hasWalls ? wallNormal_.data() : nullptr};
+    const WallModel<D, Fluids> walls{&P, fluids, accPrior_.data(), setup_.hasWalls ? wallNormal_.data() : nullptr,
+                                     setup_.schemes.wallContinuity == WallContinuity::kinematic};
     const PairInputs<D, Fluids> in{P, volume_.data(), accPrior_.data(), neighbours_, fluids, walls,
                                    setup_.schemes.divergenceCorrection ? correction_.data() : nullptr, hydrostaticGravity_};
 

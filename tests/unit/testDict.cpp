@@ -270,8 +270,10 @@ TEST_F(CaseDirectory, SphSchemesErrors) {
     // The full list of top-level keys: update it with every key added to system/sphSchemes.
     EXPECT_EQ(schemesError("interaction: { scheme: riemann }\nkernal: { type: wendlandC2 }\n"),
               "system/sphSchemes:2: key 'kernal': unknown key; valid keys: preset, interaction, kernel, "
-              "divergenceCorrection, timeStepping, pairGeometry, sortEvery, viscousTerm, densityFilter, "
+              "divergenceCorrection, timeStepping, pairGeometry, wallContinuity, sortEvery, viscousTerm, densityFilter, "
               "densitySummation, freeSurfaceReinitialisation, particleCollisions, transportVelocity");
+    EXPECT_EQ(schemesError("interaction: { scheme: riemann }\nwallContinuity: reflected\n"),
+              "system/sphSchemes:2: key 'wallContinuity': unknown type 'reflected'; valid types: mirrored, kinematic");
     EXPECT_EQ(schemesError("interaction: { scheme: riemann }\nviscousTerm: cleary\n"),
               "system/sphSchemes:2: key 'viscousTerm': unknown type 'cleary'; valid types: morris, central");
     EXPECT_EQ(schemesError("interaction: { scheme: riemann }\nparticleCollisions: { distance: 1.2 }\n"),

@@ -166,3 +166,60 @@ TEST(PairTerms, SlidingAlongAFreeSlipWallMeetsNoFriction) {
     in.wall.normal = nullptr;   // the reflection along e_iw: the sliding particle is braked
     EXPECT_LT(momentum(in, scheme, geometry, 0).x(), -0.01 * atRest.y());
 }
+
+// sphSchemes wallContinuity: kinematic. The wall's part of the continuity is then the rate at which the wall
+// particles' part of the kernel sum changes as the fluid particle moves, rho_i d/dt sum_w V_w W(|x_i - x_w|), the
+// sum that the free-surface reinitialisation resets the density to each advection step; mirrored, a particle that
+// approaches the wall compresses twice as fast as that sum says, which the reinitialisation turns into a rise of the
+// density near walls (issue 14, DESIGN.md). Reference: the sum's central difference along the particle's path.
+TEST(PairTerms, KinematicWallContinuityIsTheRateOfTheWallKernelSum) {
+    constexpr int D = 2;
+    const double dx = 0.02, rho0 = 1000;
+    const EquationOfState eos(EosType::linear, rho0, 20);
+    const int nx = 21, layers = 3;
+    Particles<D> P;
+    P.layOut(1, nx * layers);
+    P.pos[0] = Vec<D>(10.3 * dx, 0.41 * dx);   // off the lattice, closer to the wall than its first row
+    P.rho[0] = rho0;
+    P.p[0] = 0;
+    P.mass[0] = rho0 * dx * dx;
+    for (int l = 0; l < layers; ++l)
+        for (int i = 0; i < nx; ++i) {
+            const std::size_t k = 1 + static_cast<std::size_t>(l * nx + i);
+            P.pos[k] = Vec<D>((i + 0.5) * dx, -(l + 0.5) * dx);
+            P.rho[k] = rho0;
+            P.mass[k] = rho0 * dx * dx;
+            P.material[k] = 0;
+        }
+    const Kernel W(KernelType::wendlandC2, D, 1.3 * dx);
+    Box<D> box;
+    box.lo = Vec<D>(0, -layers * dx);
+    box.hi = Vec<D>(nx * dx, 1);
+    NeighbourSearch<D> search(box, W.support());
+    search.build(P);
+    const std::vector<Vec<D>> accPrior(P.size(), Vec<D>::Zero());
+    std::vector<double> volume(P.size());
+    for (std::size_t i = 0; i < P.size(); ++i) volume[i] = P.mass[i] / P.rho[i];
+    const std::vector<Vec<D>> normal{Vec<D>(0, 1)};
+    PairInputs<D> in{P, volume.data(), accPrior.data(), search, {&eos}, {&P, {&eos}, accPrior.data(), normal.data()}};
+    const LiveGeometry<D, false> geometry{P.pos.data(), &box, &W};
+    const RiemannScheme scheme{{3.0, true}};
+    auto wallSum = [&](const Vec<D>& x) {
+        double sum = 0;
+        for (std::size_t w = 1; w < P.size(); ++w) sum += volume[w] * W.W((x - P.pos[w]).norm());
+        return sum;
+    };
+    for (const Vec<D>& v : {Vec<D>(0, -0.5), Vec<D>(0.3, 0.2)}) {
+        P.vel[0] = v;
+        const double step = 1e-4 * dx / v.norm();
+        const double rate = rho0 * (wallSum(P.pos[0] + step * v) - wallSum(P.pos[0] - step * v)) / (2 * step);
+        in.wall.kinematicContinuity = true;
+        const double kinematic = continuity(in, scheme, geometry, 0);
+        EXPECT_NEAR(kinematic, rate, 1e-6 * std::abs(rate)) << "v = " << v.transpose();
+        in.wall.kinematicContinuity = false;
+        const double mirrored = continuity(in, scheme, geometry, 0);
+        if (v.x() == 0) {
+            EXPECT_NEAR(mirrored, 2 * rate, 1e-6 * std::abs(rate)) << "approaching along the normal";
+        }
+    }
+}
