@@ -217,8 +217,8 @@ SphSchemes SphSchemes::parse(const Dict& d) {
     if (s.acousticCFL > 1.0) t.fail("acousticCFL", fmt::format("{} is above the stability limit 1", s.acousticCFL));
     s.geometry = d.choiceOr("pairGeometry", {"frozen", "updated"}, "frozen") == "frozen" ? GeometryMode::frozen
                                                                                            : GeometryMode::updated;
-    s.wallContinuity = d.choiceOr("wallContinuity", {"mirrored", "kinematic"}, "mirrored") == "mirrored"
-                           ? WallContinuity::mirrored : WallContinuity::kinematic;
+    s.wallContinuity = d.choiceOr("wallContinuity", {"kinematic", "mirrored"}, "kinematic") == "kinematic"
+                           ? WallContinuity::kinematic : WallContinuity::mirrored;
     s.viscousTerm = d.choiceOr("viscousTerm", {"morris", "central"}, "morris") == "morris" ? ViscousTerm::morris
                                                                                          : ViscousTerm::central;
     s.sortEvery = d.getOr<int>("sortEvery", 50);

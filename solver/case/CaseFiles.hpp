@@ -64,10 +64,11 @@ enum class SchemeType { riemann, weighted };
 // momentum and gives mu (lap v + 2 grad div v).
 enum class ViscousTerm { morris, central };
 enum class GeometryMode { frozen, updated };
-// The wall's part of the continuity: mirrored (Zhang 2017), the wall answers with the velocity reflected at its
-// surface, so a particle approaching a wall compresses at twice its approach speed; kinematic, the wall particles
-// move with their body, so the term is the rate of change of their part of the summation density, the sum that
-// freeSurfaceReinitialisation and densitySummation reset the density to each advection step.
+// The wall's part of the continuity: kinematic, the wall particles move with their body, so the term is the rate
+// of change of their part of the summation density, the sum that freeSurfaceReinitialisation and
+// densitySummation reset the density to each advection step; mirrored (Zhang 2017), the wall answers with the
+// velocity reflected at its surface, so a particle approaching a wall compresses at twice its approach speed,
+// and the reinitialisation, which keeps the larger of the two densities, raises the density next to walls.
 enum class WallContinuity { mirrored, kinematic };
 
 struct SphSchemes {
@@ -86,7 +87,7 @@ struct SphSchemes {
     double advectionCFL = 0.25, acousticCFL = 0.6;
     bool dualCriteria = true;           // false: one acoustic step per advection step
     GeometryMode geometry = GeometryMode::frozen;
-    WallContinuity wallContinuity = WallContinuity::mirrored;
+    WallContinuity wallContinuity = WallContinuity::kinematic;
     int sortEvery = 50;                 // advection steps between reorderings by cell
     ViscousTerm viscousTerm = ViscousTerm::morris;
 

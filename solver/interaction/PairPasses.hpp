@@ -133,8 +133,8 @@ inline Vec<D> momentum(const PairInputs<D, Fluids>& in, const Scheme& scheme, co
 // taken less its hydrostatic part rho0 g.(x_j - x_i): in still water that part is no flow, yet where the surface
 // cuts the kernel it would pump density into the surface particles and the water would swell without end (the
 // hydrostatic correction of density diffusion, Fourtakis et al. 2019). A wall state, extrapolated from p_i
-// hydrostatically, has no other pressure difference: its J carries none, and is U_L - U_R with the velocity
-// WallModel::continuityVelocity gives (mirrored or kinematic, sphSchemes wallContinuity).
+// hydrostatically, has no other pressure difference: its J carries none, and is U_L - U_R with the wall
+// particle's own velocity (sphSchemes wallContinuity: kinematic) or the mirrored one.
 // With the divergence correction B_i = -(sum_j V_j r_ij (x) grad W)^-1 the gradient becomes B_i grad W, which
 // makes the divergence of any linear velocity field exact on any particle distribution:
 //   drho_i/dt = -rho_i sum_j V_j W' [v_ij . B_i e + (J - (U_L - U_R)) e . B_i e].
@@ -192,7 +192,7 @@ inline double continuityPass(const PairInputs<D, Fluids>& in, const Scheme& sche
         const std::uint32_t w = list[k];
         const PairNumbers<D> g = geometry.numbers(i, k, w);
         const Vec<D> e = Eigen::Map<const Vec<D>>(g.e);
-        const Vec<D> vw = in.wall.continuityVelocity(i, w, vi);
+        const Vec<D> vw = in.wall.kinematicContinuity ? Vec<D>(P.vel[w]) : in.wall.velocity(i, w, vi);
         const double UL = vi.dot(e), UR = vw.dot(e);
         const PairState R{in.wall.state(i, w, L, e, g.r).rho, L.p, L.c};
         sum += in.volume[w] * term(g, vw, UL, UR, scheme.J(L, R, UL, UR)) * g.dW;

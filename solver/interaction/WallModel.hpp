@@ -39,7 +39,7 @@ template <int D, class Fluids = FluidStates> struct WallModel {
     Fluids eos;                         // the wall state takes the EOS of the fluid particle it answers
     const Vec<D>* accPrior = nullptr;   // per fluid particle: the acceleration without pressure
     const Vec<D>* normal = nullptr;     // per fluid particle, into the fluid; null: reflect along e_iw
-    bool kinematicContinuity = false;   // sphSchemes wallContinuity (case/CaseFiles.hpp, WallContinuity)
+    bool kinematicContinuity = true;    // sphSchemes wallContinuity (case/CaseFiles.hpp, WallContinuity)
 
     // The mirrored velocity, v_i - 2 ((v_i - v_w) . n_i) n_i; without normals, 2 v_w - v_i.
     Vec<D> velocity(std::size_t i, std::size_t w, const Vec<D>& vi) const {
@@ -47,10 +47,6 @@ template <int D, class Fluids = FluidStates> struct WallModel {
         if (!normal) return 2.0 * vw - vi;
         const Vec<D>& n = normal[i];
         return vi - 2.0 * (vi - vw).dot(n) * n;
-    }
-    // The velocity the continuity's wall term takes: the mirrored one, or the wall particle's own.
-    Vec<D> continuityVelocity(std::size_t i, std::size_t w, const Vec<D>& vi) const {
-        return kinematicContinuity ? particles->vel[w] : velocity(i, w, vi);
     }
     // The mirrored state: p_w = p_i + rho_i r max(0, (a_i - a_w) . e_iw), its density from the EOS.
     PairState state(std::size_t i, std::size_t w, const PairState& L, const Vec<D>& e, double r) const {

@@ -273,7 +273,7 @@ TEST_F(CaseDirectory, SphSchemesErrors) {
               "divergenceCorrection, timeStepping, pairGeometry, wallContinuity, sortEvery, viscousTerm, densityFilter, "
               "densitySummation, freeSurfaceReinitialisation, particleCollisions, transportVelocity");
     EXPECT_EQ(schemesError("interaction: { scheme: riemann }\nwallContinuity: reflected\n"),
-              "system/sphSchemes:2: key 'wallContinuity': unknown type 'reflected'; valid types: mirrored, kinematic");
+              "system/sphSchemes:2: key 'wallContinuity': unknown type 'reflected'; valid types: kinematic, mirrored");
     EXPECT_EQ(schemesError("interaction: { scheme: riemann }\nviscousTerm: cleary\n"),
               "system/sphSchemes:2: key 'viscousTerm': unknown type 'cleary'; valid types: morris, central");
     EXPECT_EQ(schemesError("interaction: { scheme: riemann }\nparticleCollisions: { distance: 1.2 }\n"),

@@ -284,22 +284,22 @@ void buchner(Report& report, bool full) {
     for (const std::string& digitisation : bu::digitisations) {
         const bu::Features ref = bu::features(bu::measured(digitisation));
         const std::string against = " vs " + digitisation;
-        // Bounds: the digitisations differ by 0.02-0.05; SPH impact peaks depend on the sensor's averaging.
+        // Bounds: the digitisations differ by 0.02-0.05; SPH impact peaks depend on the sensor's averaging. The
+        // quasi-static level's 5 % is issue 14's: twice the five runs' round-off spread (about 0.015).
         report.add({name, "first-impact time T" + against, sim.impact, ref.impact, 0.15, "first T > 2 with p > 0.2 rho g H"});
         report.add({name, "first peak p/(rho g H), T 2.4-3.2" + against, sim.firstPeak, ref.firstPeak, 0.35 * ref.firstPeak, ""});
-        report.add({name, "quasi-static mean, T 3.3-5" + against, sim.quasiStatic, ref.quasiStatic, 0.15 * ref.quasiStatic, ""});
+        report.add({name, "quasi-static mean, T 3.3-5" + against, sim.quasiStatic, ref.quasiStatic, 0.05 * ref.quasiStatic, ""});
         if (full)
             report.add({name, "second peak, T 5.5-6.3" + against, sim.secondPeak, ref.secondPeak, 0.5 * ref.secondPeak, ""});
     }
-    // The transducer (wallPressure) beside the probe: report only, so that the probe's bounded rows stay comparable
-    // with earlier reports while issue 14 decides which of the two the bounds should hold.
+    // The transducer (wallPressure), the sensor-faithful reading, beside the probe, with the same bounds.
     const bu::Features ref = bu::features(bu::measured(bu::digitisations[0]));
     report.add(reported(name, "quasi-static mean, T 3.3-5: the five runs' range (max - min)", highest - lowest, 0,
                         "the round-off spread of the chaotic flow after the impact, which the bounded mean averages",
                         fmt::format("from {:.4f} to {:.4f}", lowest, highest)));
-    const std::string sensorWhy = "P1 as a 10 mm transducer: the wall state over its face (wallPressure)";
-    report.add(reported(name, "transducer first peak, T 2.4-3.2", sensor.firstPeak, ref.firstPeak, sensorWhy));
-    report.add(reported(name, "transducer quasi-static mean, T 3.3-5", sensor.quasiStatic, ref.quasiStatic, sensorWhy));
+    const std::string sensor10mm = "P1 as a 10 mm transducer: the wall state over its face (wallPressure)";
+    report.add({name, "transducer first peak, T 2.4-3.2", sensor.firstPeak, ref.firstPeak, 0.35 * ref.firstPeak, sensor10mm});
+    report.add({name, "transducer quasi-static mean, T 3.3-5", sensor.quasiStatic, ref.quasiStatic, 0.05 * ref.quasiStatic, sensor10mm});
     if (full) {
         // Where the plunging jet's peak really is: the window above holds the experiment's (T 5.83).
         std::size_t top = 0;
