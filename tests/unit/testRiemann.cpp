@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <memory>
 #include <random>
 
 using namespace sluice;
@@ -121,48 +122,67 @@ TEST(PairTerms, ContinuityKeepsHydrostaticWaterAtRest) {
     EXPECT_GT(uncorrected, 1e-3 * rho0) << "the test must see the hydrostatic pressure difference";
 }
 
+namespace {
+
+// One fluid particle of water over a flat free-slip wall, three layers of wall particles along y < 0 (the wall
+// normal +y): what the wall tests below build on.
+struct ParticleOverAWall {
+    static constexpr int D = 2;
+    static constexpr double dx = 0.02, rho0 = 1000;
+    static constexpr int nx = 21, layers = 3;
+    EquationOfState eos{EosType::linear, rho0, 20};
+    Kernel W{KernelType::wendlandC2, D, 1.3 * dx};
+    Particles<D> P;
+    Box<D> box;
+    std::unique_ptr<NeighbourSearch<D>> search;
+    std::vector<Vec<D>> accPrior, normal{Vec<D>(0, 1)};
+    std::vector<double> volume;
+
+    ParticleOverAWall(const Vec<D>& at, double rho) {
+        P.layOut(1, nx * layers);
+        P.pos[0] = at;
+        P.rho[0] = rho;
+        P.p[0] = eos.pressure(rho);
+        P.mass[0] = rho0 * dx * dx;
+        for (int l = 0; l < layers; ++l)
+            for (int i = 0; i < nx; ++i) {
+                const std::size_t k = 1 + static_cast<std::size_t>(l * nx + i);
+                P.pos[k] = Vec<D>((i + 0.5) * dx, -(l + 0.5) * dx);
+                P.rho[k] = rho0;
+                P.mass[k] = rho0 * dx * dx;
+                P.material[k] = 0;
+            }
+        box.lo = Vec<D>(0, -layers * dx);
+        box.hi = Vec<D>(nx * dx, 1);
+        search = std::make_unique<NeighbourSearch<D>>(box, W.support());
+        search->build(P);
+        accPrior.assign(P.size(), Vec<D>::Zero());
+        for (std::size_t i = 0; i < P.size(); ++i) volume.push_back(P.mass[i] / P.rho[i]);
+    }
+    PairInputs<D> inputs() const {
+        return {P, volume.data(), accPrior.data(), *search, {&eos}, {&P, {&eos}, accPrior.data(), normal.data()}};
+    }
+    LiveGeometry<D, false> geometry() const { return {P.pos.data(), &box, &W}; }
+};
+
+} // namespace
+
 // A particle sliding along a flat free-slip wall, at one dx above three layers of wall particles: the wall state
 // reflects only the velocity's normal component, so the sliding changes neither the wall's push nor the density
 // (the wall sees a particle at rest). Mirrored along e_iw instead, the wall particles ahead would "approach" and
 // the limiter's dissipation would brake the particle: a friction no free-slip wall has.
 TEST(PairTerms, SlidingAlongAFreeSlipWallMeetsNoFriction) {
-    constexpr int D = 2;
-    const double dx = 0.02, rho0 = 1000;
-    const EquationOfState eos(EosType::linear, rho0, 20);
-    const int nx = 21, layers = 3;
-    Particles<D> P;
-    P.layOut(1, nx * layers);
-    P.pos[0] = Vec<D>(10.5 * dx, 0.5 * dx);
-    P.rho[0] = 1.001 * rho0;
-    P.p[0] = eos.pressure(P.rho[0]);
-    P.mass[0] = rho0 * dx * dx;
-    for (int l = 0; l < layers; ++l)
-        for (int i = 0; i < nx; ++i) {
-            const std::size_t k = 1 + static_cast<std::size_t>(l * nx + i);
-            P.pos[k] = Vec<D>((i + 0.5) * dx, -(l + 0.5) * dx);
-            P.rho[k] = rho0;
-            P.mass[k] = rho0 * dx * dx;
-            P.material[k] = 0;
-        }
-    const Kernel W(KernelType::wendlandC2, D, 1.3 * dx);
-    Box<D> box;
-    box.lo = Vec<D>(0, -layers * dx);
-    box.hi = Vec<D>(nx * dx, 1);
-    NeighbourSearch<D> search(box, W.support());
-    search.build(P);
-    const std::vector<Vec<D>> accPrior(P.size(), Vec<D>::Zero());
-    std::vector<double> volume(P.size());
-    for (std::size_t i = 0; i < P.size(); ++i) volume[i] = P.mass[i] / P.rho[i];
-    const std::vector<Vec<D>> normal{Vec<D>(0, 1)};
-    PairInputs<D> in{P, volume.data(), accPrior.data(), search, {&eos}, {&P, {&eos}, accPrior.data(), normal.data()}};
-    const LiveGeometry<D, false> geometry{P.pos.data(), &box, &W};
+    using Case = ParticleOverAWall;
+    Case c(Vec<2>(10.5 * Case::dx, 0.5 * Case::dx), 1.001 * Case::rho0);
+    PairInputs<2> in = c.inputs();
+    const auto geometry = c.geometry();
     const RiemannScheme scheme{{3.0, true}};
-    const Vec<D> atRest = momentum(in, scheme, geometry, 0);
-    P.vel[0] = Vec<D>(2.0, 0);   // sliding at 0.1 c0
-    const Vec<D> sliding = momentum(in, scheme, geometry, 0);
+    const Vec<2> atRest = momentum(in, scheme, geometry, 0);
+    c.P.vel[0] = Vec<2>(2.0, 0);   // sliding at 0.1 c0
+    const Vec<2> sliding = momentum(in, scheme, geometry, 0);
     EXPECT_GT(atRest.y(), 0) << "the wall pushes the compressed particle up";
     EXPECT_NEAR((sliding - atRest).norm(), 0, 1e-12 * atRest.norm());
-    EXPECT_NEAR(continuity(in, scheme, geometry, 0), 0, 1e-12 * rho0);
+    EXPECT_NEAR(continuity(in, scheme, geometry, 0), 0, 1e-12 * c.rho0);
     in.wall.normal = nullptr;   // the reflection along e_iw: the sliding particle is braked
     EXPECT_LT(momentum(in, scheme, geometry, 0).x(), -0.01 * atRest.y());
 }
@@ -173,46 +193,21 @@ TEST(PairTerms, SlidingAlongAFreeSlipWallMeetsNoFriction) {
 // approaches the wall compresses twice as fast as that sum says, which the reinitialisation turns into a rise of the
 // density near walls (issue 14, DESIGN.md). Reference: the sum's central difference along the particle's path.
 TEST(PairTerms, KinematicWallContinuityIsTheRateOfTheWallKernelSum) {
-    constexpr int D = 2;
-    const double dx = 0.02, rho0 = 1000;
-    const EquationOfState eos(EosType::linear, rho0, 20);
-    const int nx = 21, layers = 3;
-    Particles<D> P;
-    P.layOut(1, nx * layers);
-    P.pos[0] = Vec<D>(10.3 * dx, 0.41 * dx);   // off the lattice, closer to the wall than its first row
-    P.rho[0] = rho0;
-    P.p[0] = 0;
-    P.mass[0] = rho0 * dx * dx;
-    for (int l = 0; l < layers; ++l)
-        for (int i = 0; i < nx; ++i) {
-            const std::size_t k = 1 + static_cast<std::size_t>(l * nx + i);
-            P.pos[k] = Vec<D>((i + 0.5) * dx, -(l + 0.5) * dx);
-            P.rho[k] = rho0;
-            P.mass[k] = rho0 * dx * dx;
-            P.material[k] = 0;
-        }
-    const Kernel W(KernelType::wendlandC2, D, 1.3 * dx);
-    Box<D> box;
-    box.lo = Vec<D>(0, -layers * dx);
-    box.hi = Vec<D>(nx * dx, 1);
-    NeighbourSearch<D> search(box, W.support());
-    search.build(P);
-    const std::vector<Vec<D>> accPrior(P.size(), Vec<D>::Zero());
-    std::vector<double> volume(P.size());
-    for (std::size_t i = 0; i < P.size(); ++i) volume[i] = P.mass[i] / P.rho[i];
-    const std::vector<Vec<D>> normal{Vec<D>(0, 1)};
-    PairInputs<D> in{P, volume.data(), accPrior.data(), search, {&eos}, {&P, {&eos}, accPrior.data(), normal.data()}};
-    const LiveGeometry<D, false> geometry{P.pos.data(), &box, &W};
+    // Off the lattice, closer to the wall than its first row, at rest density (p = 0).
+    using Case = ParticleOverAWall;
+    Case c(Vec<2>(10.3 * Case::dx, 0.41 * Case::dx), Case::rho0);
+    PairInputs<2> in = c.inputs();
+    const auto geometry = c.geometry();
     const RiemannScheme scheme{{3.0, true}};
-    auto wallSum = [&](const Vec<D>& x) {
+    auto wallSum = [&](const Vec<2>& x) {
         double sum = 0;
-        for (std::size_t w = 1; w < P.size(); ++w) sum += volume[w] * W.W((x - P.pos[w]).norm());
+        for (std::size_t w = 1; w < c.P.size(); ++w) sum += c.volume[w] * c.W.W((x - c.P.pos[w]).norm());
         return sum;
     };
-    for (const Vec<D>& v : {Vec<D>(0, -0.5), Vec<D>(0.3, 0.2)}) {
-        P.vel[0] = v;
-        const double step = 1e-4 * dx / v.norm();
-        const double rate = rho0 * (wallSum(P.pos[0] + step * v) - wallSum(P.pos[0] - step * v)) / (2 * step);
+    for (const Vec<2>& v : {Vec<2>(0, -0.5), Vec<2>(0.3, 0.2)}) {
+        c.P.vel[0] = v;
+        const double step = 1e-4 * c.dx / v.norm();
+        const double rate = c.rho0 * (wallSum(c.P.pos[0] + step * v) - wallSum(c.P.pos[0] - step * v)) / (2 * step);
         in.wall.kinematicContinuity = true;
         const double kinematic = continuity(in, scheme, geometry, 0);
         EXPECT_NEAR(kinematic, rate, 1e-6 * std::abs(rate)) << "v = " << v.transpose();
