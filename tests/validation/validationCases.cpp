@@ -285,7 +285,7 @@ void buchner(Report& report, bool full) {
         const bu::Features ref = bu::features(bu::measured(digitisation));
         const std::string against = " vs " + digitisation;
         // Bounds: the digitisations differ by 0.02-0.05; SPH impact peaks depend on the sensor's averaging. The
-        // quasi-static level's 5 % is issue 14's: twice the five runs' round-off spread (about 0.015).
+        // quasi-static level's 5 % is issue 14's: twice the five runs' round-off spread (about 0.014).
         report.add({name, "first-impact time T" + against, sim.impact, ref.impact, 0.15, "first T > 2 with p > 0.2 rho g H"});
         report.add({name, "first peak p/(rho g H), T 2.4-3.2" + against, sim.firstPeak, ref.firstPeak, 0.35 * ref.firstPeak, ""});
         report.add({name, "quasi-static mean, T 3.3-5" + against, sim.quasiStatic, ref.quasiStatic, 0.05 * ref.quasiStatic, ""});
