@@ -40,12 +40,6 @@ if(CMAKE_BUILD_TYPE STREQUAL "Release")
   add_compile_options(-march=${SLUICE_MARCH})
 endif()
 
-execute_process(COMMAND git describe --always --dirty WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
-                OUTPUT_VARIABLE SLUICE_GIT OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-if(NOT SLUICE_GIT)
-  set(SLUICE_GIT "unknown")
-endif()
-
 add_subdirectory(solver)
 add_subdirectory(utilities)
 

@@ -25,8 +25,16 @@ add_library(sluice SHARED
 target_include_directories(sluice PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(sluice PUBLIC Eigen3::Eigen yaml-cpp fmt::fmt TBB::tbb
                       VTK::CommonCore VTK::CommonDataModel VTK::IOXML)
-target_compile_definitions(sluice PRIVATE SLUICE_VERSION="${PROJECT_VERSION}"
-                           SLUICE_BUILD="${SLUICE_GIT} ${CMAKE_BUILD_TYPE} ${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION}")
+target_compile_definitions(sluice PRIVATE SLUICE_VERSION="${PROJECT_VERSION}")
+# The banner's build id (generated/BuildId.hpp): the commit at build time, not at configure time.
+set(buildId ${CMAKE_CURRENT_BINARY_DIR}/generated/BuildId.hpp)
+add_custom_target(sluiceBuildId
+  COMMAND ${CMAKE_COMMAND} -DSOURCE=${PROJECT_SOURCE_DIR} -DOUT=${buildId}
+          "-DDETAILS=${CMAKE_BUILD_TYPE} ${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION}"
+          -P ${PROJECT_SOURCE_DIR}/cmake/WriteBuildId.cmake
+  BYPRODUCTS ${buildId} VERBATIM)
+add_dependencies(sluice sluiceBuildId)
+target_include_directories(sluice PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 
 add_executable(sluiceSolver app/sluice.cpp)
 set_target_properties(sluiceSolver PROPERTIES OUTPUT_NAME sluice)

@@ -2,6 +2,7 @@
 
 #include "app/CaseLoader.hpp"
 #include "app/TimeLoop.hpp"
+#include "BuildId.hpp"
 
 #include <fmt/format.h>
 #include <fmt/ostream.h>
