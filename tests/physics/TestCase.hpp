@@ -37,8 +37,8 @@ public:
         std::filesystem::remove_all(dir_);
         std::filesystem::create_directories(dir_);
         const std::filesystem::path source = std::filesystem::path(SLUICE_SOURCE_DIR) / "tutorials" / tutorial;
-        std::filesystem::copy(source / "system", dir_ / "system");
-        std::filesystem::copy(source / "constant", dir_ / "constant");
+        std::filesystem::copy(source / "system", dir_ / "system", std::filesystem::copy_options::recursive);
+        std::filesystem::copy(source / "constant", dir_ / "constant", std::filesystem::copy_options::recursive);   // with geometry/
     }
     ~TestCase() { std::filesystem::remove_all(dir_); }
     TestCase(const TestCase&) = delete;
