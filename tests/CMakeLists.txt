@@ -71,12 +71,13 @@ add_test(NAME stability COMMAND stabilityCases)
 set_tests_properties(stability PROPERTIES LABELS stability TIMEOUT 600)
 
 # Validation against experiments and exact solutions (tests/validation/reference): the short versions of every
-# validation run here (95 s on two cores; the 0.6 m column's front at H/dx = 40 takes 4 s, the sloshing tank 60 s);
+# validation run here (about 4 minutes on two cores; the 0.6 m column's front at H/dx = 40 takes 4 s, the sloshing
+# tank 60 s, SPHERIC 2's first impact at dx = 0.02 m about 150 s);
 # tests/validation/runValidation runs all of them at full resolution and writes the report with its plots.
 add_executable(validationCases validation/validationCases.cpp)
 target_link_libraries(validationCases PRIVATE sluice sluiceParticleGenerator GTest::gtest)
 target_compile_definitions(validationCases PRIVATE SLUICE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-add_test(NAME validation COMMAND validationCases -cases martinMoyce,lobovsky,buchnerP1,hydrostatic,poiseuille,couette,taylorGreen,sphericSloshing -out ${CMAKE_BINARY_DIR}/validation-short)
+add_test(NAME validation COMMAND validationCases -cases martinMoyce,lobovsky,buchnerP1,hydrostatic,poiseuille,couette,taylorGreen,sphericSloshing,sphericDamBreak -out ${CMAKE_BINARY_DIR}/validation-short)
 set_tests_properties(validation PROPERTIES LABELS validation TIMEOUT 1200)
 
 # What accuracy costs in time: tests/accuracy/runAccuracyCost runs the full study into docs/accuracy-cost; CI

@@ -407,4 +407,123 @@ inline std::vector<Impact> impacts(const std::vector<std::pair<double, double>>&
 
 } // namespace sloshing
 
+// ---- SPHERIC 2: a dam break on a box (Kleefsman et al. 2005) ----------------------------------------------------
+// The damBreakObstacle3D tutorial at spacing dx, run to `end` s. Its transducers P1-P4 (function `front`) sit on
+// the box's face towards the water and its gauges H1-H4 (`height`) on the tank's centre line, where the
+// experiment's were. The record is the official one in 10 ms bin averages; the raw 1 kHz record's peaks and
+// arrivals (first p > 500 Pa) are in the sensors' file.
+namespace spheric2 {
+
+inline const std::filesystem::path recordFile = dataDir / "spheric_test2_kleefsman2005_exp_10ms.csv";
+inline const std::filesystem::path sensorsFile = dataDir / "spheric_test2_probes_and_peaks.csv";
+inline constexpr double arrivalPressure = 500;   // Pa: the sensors' file's definition of the arrival
+inline constexpr double impactWindow = 0.2;      // s from each sensor's own arrival: the first impact's impulse
+inline constexpr double recordEnd = 6;           // s: the experiment's run
+
+inline void setUp(cases::TestCase& c, double dx, double end) {
+    c.set("system/particleDict", "dx", fmt::format("{}", dx));
+    c.set("system/controlDict", "endTime", fmt::format("{}", end));
+    c.set("system/controlDict", "writeInterval", fmt::format("{}", end));
+}
+
+// A signal sampled in time: columns of one CSV.
+struct Series {
+    std::vector<double> t;
+    std::vector<std::vector<double>> values;   // [sensor][sample]
+};
+
+inline Series columns(const std::vector<std::vector<double>>& rows, std::size_t first, std::size_t count) {
+    Series s{{}, std::vector<std::vector<double>>(count)};
+    for (const auto& r : rows) {
+        s.t.push_back(r[0]);
+        for (std::size_t k = 0; k < count; ++k) s.values[k].push_back(r[first + k]);
+    }
+    return s;
+}
+// The record: P1-P4 (Pa) and H1-H4 (m), 10 ms bin averages at the bins' centres.
+inline Series recordPressures() { return columns(readCsv(recordFile), 1, 4); }
+inline Series recordHeights() { return columns(readCsv(recordFile), 9, 4); }
+// A run's P1-P4 (Pa, every 1 ms) and H1-H4 (m, every 10 ms; a dry gauge reads 0, as the experiment's).
+inline Series pressures(const cases::TestCase& c) { return columns(readCsv(c.dir() / "postProcessing/front/0/wallPressure.csv"), 1, 4); }
+inline Series heights(const cases::TestCase& c) {
+    Series s = columns(readCsv(c.dir() / "postProcessing/height/0/waterHeight.csv"), 1, 4);
+    for (auto& h : s.values)
+        for (double& v : h) v = std::isnan(v) ? 0.0 : v;
+    return s;
+}
+
+// The raw 1 kHz record's peak (Pa) and arrival (s) of sensor `name` (P1 ... P4).
+struct RawSensor {
+    double peak, arrival;
+};
+inline RawSensor rawSensor(const std::string& name) {
+    const auto rows = readCsv(sensorsFile, name);
+    if (rows.size() != 1) throw std::runtime_error(sensorsFile.string() + ": no single row " + name);
+    return {rows[0][3], rows[0][5]};   // x, y, z, max, t_max, t_arrival
+}
+
+// The integral of p over [from, from + impactWindow], p linear between samples.
+inline double impulse(const std::vector<double>& t, const std::vector<double>& p, double from) {
+    const double to = from + impactWindow;
+    double sum = 0;
+    for (std::size_t k = 1; k < t.size(); ++k) {
+        const double a = std::max(t[k - 1], from), b = std::min(t[k], to);
+        if (a >= b) continue;
+        const double slope = (p[k] - p[k - 1]) / (t[k] - t[k - 1]);
+        sum += (b - a) * (p[k - 1] + slope * (0.5 * (a + b) - t[k - 1]));
+    }
+    return sum;
+}
+
+// The first impact on a pressure signal: its arrival (first p > arrivalPressure), its peak, and its impulse
+// from the arrival.
+struct Impact {
+    double arrival, peak, impulse;
+};
+inline Impact impact(const std::vector<double>& t, const std::vector<double>& p) {
+    const auto first = std::find_if(p.begin(), p.end(), [](double v) { return v > arrivalPressure; });
+    if (first == p.end()) return {std::nan(""), *std::max_element(p.begin(), p.end()), std::nan("")};
+    const double arrival = t[static_cast<std::size_t>(first - p.begin())];
+    return {arrival, *std::max_element(p.begin(), p.end()), impulse(t, p, arrival)};
+}
+
+// The first impact in the record's 10 ms bins, from 50 ms before the record's raw arrival to impactWindow after
+// it: the record's bins and the run's signal averaged over the same bins.
+struct Bins {
+    std::vector<double> run, record;
+    double rms() const {
+        double e2 = 0;
+        for (std::size_t i = 0; i < run.size(); ++i) e2 += (run[i] - record[i]) * (run[i] - record[i]);
+        return std::sqrt(e2 / static_cast<double>(run.size()));
+    }
+};
+inline Bins firstImpactBins(const Series& run, const Series& record, std::size_t k, double rawArrival) {
+    Bins out;
+    for (std::size_t i = 0; i < record.t.size(); ++i) {
+        const double c = record.t[i];
+        if (c < rawArrival - 0.05 || c > rawArrival + impactWindow) continue;
+        double sum = 0;
+        int n = 0;
+        for (std::size_t j = 0; j < run.t.size(); ++j)
+            if (run.t[j] >= c - 0.005 && run.t[j] < c + 0.005) sum += run.values[k][j], ++n;
+        out.run.push_back(n ? sum / n : std::nan(""));
+        out.record.push_back(record.values[k][i]);
+    }
+    return out;
+}
+
+// Mean absolute difference of a run's height at gauge k from the record's, at the record's times up to recordEnd.
+inline double heightError(const Series& run, const Series& record, std::size_t k) {
+    double sum = 0;
+    int n = 0;
+    for (std::size_t i = 0; i < record.t.size() && record.t[i] <= recordEnd; ++i) {
+        const double h = interpolate(run.t, run.values[k], record.t[i]);
+        if (std::isnan(h)) continue;
+        sum += std::abs(h - record.values[k][i]), ++n;
+    }
+    return n ? sum / n : std::nan("");
+}
+
+} // namespace spheric2
+
 } // namespace sluice::reference

@@ -13,7 +13,9 @@
 //   - start-up Poiseuille flow (Morris 1997): velocity profiles against the series solution;
 //   - Taylor-Green, Re = 100: decay rate against -8 pi^2 / Re at three resolutions and three schemes, and its order;
 //   - SPHERIC 10, sloshing at the low fill: sensor 1's first four impact peaks against the experiment's mean and
-//     standard deviation, with the tank moving and in the tank's frame (report only: issue 14's impact peaks).
+//     standard deviation, with the tank moving and in the tank's frame (report only: issue 14's impact peaks);
+//   - SPHERIC 2, a dam break on a box (Kleefsman et al. 2005): water heights H1-H4, and P1-P4's arrival, impulse,
+//     peak and 10 ms-binned signal over the first impact, against the official record.
 #include "ReferenceCases.hpp"
 
 #include <fmt/format.h>
@@ -499,13 +501,122 @@ void sphericSloshing(Report& report, bool full) {
                "p (mbar)", plots);
 }
 
+// ---- SPHERIC 2: a dam break on a box (Kleefsman et al. 2005) ---------------------------------------------------
+// The damBreakObstacle3D tutorial. The full report runs the experiment's 6 s at dx = 0.04 and 0.02 m; the short
+// version the first impact (to 0.7 s) at 0.02 m, the resolution of the bounds. The bounds are issue 14's: at dx =
+// 0.02 m the heights within 2 cm on average (a spacing: a gauge finds the surface where the kernel's fluid
+// fraction is 0.5), the arrival within 10 ms (the front moves about two spacings in it), the first impact's
+// impulse within 20 %. The record is a single run, so it has no spread of its own to bound by. The coarser
+// spacing's rows are report only, and so are the rows that Sluice does not meet yet (`outside`), each with what
+// is known of its cause, until issue 14 is resolved.
+void sphericDamBreak(Report& report, bool full) {
+    namespace s2 = reference::spheric2;
+    const std::string name = "SPHERIC 2 dam break on a box";
+    const fs::path dir = report.dir("sphericDamBreak");
+    const std::vector<double> spacings = full ? std::vector<double>{0.04, 0.02} : std::vector<double>{0.02};
+    const double end = full ? s2::recordEnd : 0.7, boundedDx = 0.02;
+    const s2::Series recordP = s2::recordPressures(), recordH = s2::recordHeights();
+    const std::string coarse = "the bounds are set for dx = 0.02 m";
+    const std::string lateFront = "the front is late from the start (H3 by 32 ms), not through the sound speed or wall friction";
+    const std::string lowFace = "the water runs up the face in a thin sheet and less of it piles up in front of the box: "
+                                "the pressure falls up the face 3-4 times as fast as rho g, the record's hardly";
+    const std::map<std::string, std::string> outside = {
+        {"P1 arrival", "outside issue 14's 10 ms at dx = 0.02 m: " + lateFront},
+        {"P1 impulse", "outside issue 14's 20 %: " + lowFace + " (P1 high)"},
+        {"P3 impulse", "outside issue 14's 20 %: " + lowFace},
+        {"P4 impulse", "outside issue 14's 20 %: " + lowFace},
+        {"H1", "outside issue 14's 2 cm: the water thrown over the box reads as a level from 0.75 s, before the record's "
+               "water arrives at 0.92 s"},
+        {"H2", "outside issue 14's 2 cm: the lattice's column is 0.56 m (27.5 spacings filled by 28), H4 reads 1 cm high at t = 0"},
+        {"H3", "outside issue 14's 2 cm: the lattice's column is 0.56 m (27.5 spacings filled by 28), H4 reads 1 cm high at t = 0"}};
+    // A bounded row at dx = 0.02 m unless Sluice is still outside the bound; report only otherwise.
+    auto add = [&](double dx, const std::string& key, const std::string& metric, double value, double reference, double bound,
+                   const std::string& note) {
+        const auto open = outside.find(key);
+        if (std::abs(dx - boundedDx) > 1e-9) report.add(reported(name, metric, value, reference, coarse, note));
+        else if (open != outside.end()) report.add(reported(name, metric, value, reference, open->second, note));
+        else report.add({name, metric, value, reference, bound, note});
+    };
+    // The accuracy-cost study (docs/accuracy-cost/impact) finds the 10 ms peaks set by the dissipation, not by the
+    // sound speed; no bound until what overshoots is found.
+    const std::string peakWhy = "issue 14: the 10 ms peaks fall with the Riemann dissipation (limiter eta 10), not with "
+                                "the sound speed (docs/accuracy-cost/impact)";
+    const std::string record = s2::recordFile.string();
+    std::vector<std::vector<std::string>> pressurePlots(4), heightPlots(4);
+    for (std::size_t k = 0; k < 4; ++k) {
+        pressurePlots[k].push_back(fmt::format("'< grep -v ^[#t] {}' using 1:{} with lines lw 2 lc rgb 'black' title "
+                                               "'Kleefsman et al. 2005, 10 ms bins'", record, 2 + k));
+        heightPlots[k].push_back(fmt::format("'< grep -v ^[#t] {}' using 1:{} with lines lw 2 lc rgb 'black' title "
+                                             "'Kleefsman et al. 2005'", record, 10 + k));
+    }
+    for (const double dx : spacings) {
+        cases::TestCase c("damBreakObstacle3D", fmt::format("spheric2_{}", dx));
+        s2::setUp(c, dx, end);
+        c.generate<3>();
+        const bool atBound = std::abs(dx - boundedDx) < 1e-9;
+        if (!ran(report, c, name, fmt::format("dx = {} m", dx), atBound ? "" : coarse)) continue;
+        const s2::Series P = s2::pressures(c), H = s2::heights(c);
+        const std::string pCsv = (dir / fmt::format("P_dx{}.csv", dx)).string(), hCsv = (dir / fmt::format("H_dx{}.csv", dx)).string();
+        std::ofstream pOut(pCsv), hOut(hCsv);
+        fmt::print(pOut, "# P1-P4 (Pa) on the box's face, dx = {} m: transducers of 9 mm over the solver's wall state, "
+                         "every 1 ms\nt,P1,P2,P3,P4\n", dx);
+        for (std::size_t i = 0; i < P.t.size(); ++i)
+            fmt::print(pOut, "{:.6g},{:.6g},{:.6g},{:.6g},{:.6g}\n", P.t[i], P.values[0][i], P.values[1][i], P.values[2][i], P.values[3][i]);
+        fmt::print(hOut, "# H1-H4 (m), dx = {} m: the free surface on the gauges' vertical lines (fluid fraction 0.5), "
+                         "0 where dry, every 10 ms\nt,H1,H2,H3,H4\n", dx);
+        for (std::size_t i = 0; i < H.t.size(); ++i)
+            fmt::print(hOut, "{:.6g},{:.6g},{:.6g},{:.6g},{:.6g}\n", H.t[i], H.values[0][i], H.values[1][i], H.values[2][i], H.values[3][i]);
+
+        const std::string at = fmt::format(", dx = {} m", dx);
+        for (const std::size_t k : {2, 1}) {   // where the front passes first: H3, then H2
+            const std::string gauge = fmt::format("H{}", k + 1);
+            std::size_t i = 0;
+            while (i < H.t.size() && !(H.values[k][i] > 0.02)) ++i;
+            report.add(reported(name, gauge + " arrival (s, first H > 0.02 m)" + at, i < H.t.size() ? H.t[i] : std::nan(""),
+                                s2::rawSensor(gauge).arrival, "where the front's lateness starts; issue 14 bounds P1's arrival",
+                                "the raw record's"));
+        }
+        for (std::size_t k = 0; k < 4; ++k) {
+            const std::string sensor = fmt::format("P{}", k + 1);
+            const s2::RawSensor raw = s2::rawSensor(sensor);
+            const s2::Impact sim = s2::impact(P.t, P.values[k]);
+            const double recordImpulse = s2::impulse(recordP.t, recordP.values[k], raw.arrival);
+            add(dx, sensor + " arrival", sensor + " arrival (s, first p > 500 Pa)" + at, sim.arrival, raw.arrival, 0.010,
+                "the raw 1 kHz record's");
+            add(dx, sensor + " impulse", fmt::format("{} impulse (Pa s), {} s from the arrival{}", sensor, s2::impactWindow, at),
+                sim.impulse, recordImpulse, 0.2 * recordImpulse,
+                fmt::format("{:+.0f} %; the record's from its raw arrival", 100 * (sim.impulse / recordImpulse - 1)));
+            const s2::Bins bins = s2::firstImpactBins(P, recordP, k, raw.arrival);
+            report.add(reported(name, sensor + " peak (Pa), 1 kHz" + at, sim.peak, raw.peak, peakWhy,
+                                fmt::format("highest 10 ms bin {:.0f} against the record's {:.0f}",
+                                            *std::max_element(bins.run.begin(), bins.run.end()),
+                                            *std::max_element(bins.record.begin(), bins.record.end()))));
+            report.add(reported(name, sensor + " RMS of the 10 ms bins - record (Pa), first impact" + at, bins.rms(), 0, peakWhy,
+                                fmt::format("over {} bins from 50 ms before the record's arrival", bins.run.size())));
+            pressurePlots[k].push_back(fmt::format("'{}' using 1:{} with lines title 'Sluice dx = {} m'", pCsv, 2 + k, dx));
+        }
+        if (end < s2::recordEnd) continue;
+        for (std::size_t k = 0; k < 4; ++k) {
+            const std::string gauge = fmt::format("H{}", k + 1);
+            add(dx, gauge, fmt::format("{} mean |H - H_exp| (m), 0-{} s{}", gauge, s2::recordEnd, at), s2::heightError(H, recordH, k), 0,
+                0.02, "a spacing at dx = 0.02 m");
+            heightPlots[k].push_back(fmt::format("'{}' using 1:{} with lines title 'Sluice dx = {} m'", hCsv, 2 + k, dx));
+        }
+    }
+    for (std::size_t k = 0; k < 4; ++k) {
+        plotScript(dir, fmt::format("P{}", k + 1), fmt::format("SPHERIC 2: pressure at P{} on the box", k + 1), "t (s)", "p (Pa)",
+                   pressurePlots[k]);
+        if (full) plotScript(dir, fmt::format("H{}", k + 1), fmt::format("SPHERIC 2: water height H{}", k + 1), "t (s)", "H (m)", heightPlots[k]);
+    }
+}
+
 } // namespace
 
 int main(int argc, char** argv) {
     const std::vector<std::pair<std::string, void (*)(Report&, bool)>> validations = {
         {"martinMoyce", martinMoyce}, {"lobovsky", lobovsky}, {"buchnerP1", buchner},   {"hydrostatic", hydrostatic},
         {"poiseuille", poiseuille},   {"couette", couette},     {"taylorGreen", taylorGreen},
-        {"sphericSloshing", sphericSloshing}};
+        {"sphericSloshing", sphericSloshing}, {"sphericDamBreak", sphericDamBreak}};
     bool full = false;
     fs::path out = "validation";
     std::string only;
@@ -515,7 +626,7 @@ int main(int argc, char** argv) {
         else if (std::strcmp(argv[k], "-cases") == 0 && k + 1 < argc) only = std::string(",") + argv[++k] + ",";
         else {
             fmt::print(stderr, "usage: validationCases [-full] [-out DIR] [-cases martinMoyce,lobovsky,buchnerP1,hydrostatic,"
-                               "poiseuille,couette,taylorGreen,sphericSloshing]\n");
+                               "poiseuille,couette,taylorGreen,sphericSloshing,sphericDamBreak]\n");
             return 2;
         }
     }
