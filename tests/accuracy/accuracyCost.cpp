@@ -25,7 +25,8 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// One axis a user changes in system/sphSchemes: the key and its value. The first is every case's baseline.
+// One axis a user changes in system/sphSchemes: the key and its value (or, `soundSpeed`, the factor on the fluid's
+// c0 in constant/physicalProperties). The first is every case's baseline.
 struct Setting {
     std::string id, label, key, value;
 };
@@ -39,6 +40,10 @@ const std::vector<Setting> settings = {
     {"instant5", "INSTANT filter every 5 steps", "densityFilter", "{ type: instant, every: 5 }"},
     {"incremental20", "INCREMENTAL filter every 20 steps", "densityFilter", "{ type: incremental, every: 20 }"},
     {"incremental5", "INCREMENTAL filter every 5 steps", "densityFilter", "{ type: incremental, every: 5 }"},
+    {"eta1", "Riemann, limiter eta 1", "interaction", "{ scheme: riemann, limiter: lowDissipation, eta: 1 }"},
+    {"eta10", "Riemann, limiter eta 10", "interaction", "{ scheme: riemann, limiter: lowDissipation, eta: 10 }"},
+    {"soundSpeed1.5", "sound speed c0 times 1.5", "soundSpeed", "1.5"},
+    {"soundSpeed2", "sound speed c0 times 2", "soundSpeed", "2"},
     {"cubicSpline", "cubic spline kernel", "kernel", "{ type: cubicSpline, hOverDx: 1.3 }"},
     {"singleCriterion", "single-criterion time stepping", "timeStepping", "{ scheme: singleCriterion }"},
     {"updatedGeometry", "pair geometry updated every sub-step", "pairGeometry", "updated"},
@@ -55,6 +60,7 @@ struct StudyCase {
     std::vector<std::string> definitions;    // what each error is
     std::function<void(cases::TestCase&, int)> setUp;
     std::function<std::vector<double>(const cases::TestCase&, int)> errors;
+    int dimension = 2;
 };
 
 // ---- Taylor-Green vortex, Re = 100, in the periodic unit box ----------------------------------------------------
@@ -128,6 +134,24 @@ std::vector<double> buchnerErrors(const cases::TestCase& c, int) {
 // release, which no resolution removes.
 std::vector<double> surgeFrontErrors(const cases::TestCase& c, int) { return {reference::lobovsky::compare(c).rms}; }
 
+// ---- SPHERIC 2, a dam break on a box: the first impact on P1-P4 against the official record -----------------------
+// Both errors are means over the four sensors. The record is in 10 ms bins, so the peak compared is the highest
+// 10 ms mean of each signal over the first impact; the impulse is the integral over 0.2 s from each signal's own
+// arrival (the validation report's definitions).
+std::vector<double> sphericImpactErrors(const cases::TestCase& c, int) {
+    namespace s2 = reference::spheric2;
+    const s2::Series run = s2::pressures(c), record = s2::recordPressures();
+    double peakError = 0, impulseError = 0;
+    for (std::size_t k = 0; k < 4; ++k) {
+        const double arrival = s2::rawSensor(fmt::format("P{}", k + 1)).arrival;
+        const s2::Bins bins = s2::firstImpactBins(run, record, k, arrival);
+        const double peak = *std::max_element(bins.run.begin(), bins.run.end());
+        peakError += 0.25 * std::abs(peak / *std::max_element(bins.record.begin(), bins.record.end()) - 1);
+        impulseError += 0.25 * std::abs(s2::impact(run.t, run.values[k]).impulse / s2::impulse(record.t, record.values[k], arrival) - 1);
+    }
+    return {peakError, impulseError};
+}
+
 const std::vector<StudyCase> studyCases = {
     {"taylorGreen", "taylorGreen2D", "L/dx", {25, 50, 100, 200}, {20, 40}, {"decayRate", "L2velocity"},
      {"Taylor-Green Re 100: |b / b_exact - 1|, b the fitted decay rate of ln max|u| over 0.1 <= t <= 1",
@@ -152,6 +176,12 @@ const std::vector<StudyCase> studyCases = {
      {"dam break, 0.6 m square column: RMS of Z - Z_exp at the record's times t* = t sqrt(g/H) from the gate's first "
       "motion, over its tip positions Z = x/H 1.1-2.65 (Lobovsky et al. 2014), in column heights"},
      [](cases::TestCase& c, int n) { reference::lobovsky::setUp(c, n, 1.8); }, surgeFrontErrors},
+    {"spheric2Impact", "damBreakObstacle3D", "1 m/dx", {25, 50}, {20, 25}, {"impactPeak", "impactImpulse"},
+     {"SPHERIC 2 (Kleefsman et al. 2005): mean over P1-P4 of |p_10ms / p_10ms,exp - 1|, p_10ms the highest 10 ms "
+      "bin average of the first impact",
+      "SPHERIC 2: mean over P1-P4 of |I / I_exp - 1|, I the integral of p over 0.2 s from the sensor's arrival "
+      "(first p > 500 Pa)"},
+     [](cases::TestCase& c, int n) { reference::spheric2::setUp(c, 1.0 / n, 0.7); }, sphericImpactErrors, 3},
 };
 
 struct Point {
@@ -165,9 +195,21 @@ struct Point {
     std::string status = "ok";
 };
 
+// Scales the sound speed of the case's one fluid: its c0, or 10 Umax where it gives none.
+void scaleSoundSpeed(cases::TestCase& c, double factor) {
+    const double c0 = PhysicalProperties::read(c.dir()).fluids.at(0).soundSpeed();
+    std::ifstream in(c.dir() / "constant/physicalProperties");
+    const std::string text((std::istreambuf_iterator<char>(in)), {});
+    const std::regex eos("eos: \\{ type: linear(, c0: [^,}]*)? \\}");
+    if (std::distance(std::sregex_iterator(text.begin(), text.end(), eos), std::sregex_iterator()) != 1)
+        throw std::runtime_error(c.dir().string() + "/constant/physicalProperties: no single linear EOS whose c0 to scale");
+    c.write("constant/physicalProperties", std::regex_replace(text, eos, fmt::format("eos: {{ type: linear, c0: {} }}", factor * c0)));
+}
+
 // Sets a top-level key of system/sphSchemes, adding it when the case's file does not name it. A preset replaces
-// the keys it sets.
+// the keys it sets; `soundSpeed` scales the fluid's c0 in constant/physicalProperties.
 void setScheme(cases::TestCase& c, const std::string& key, const std::string& value) {
+    if (key == "soundSpeed") return scaleSoundSpeed(c, std::stod(value));
     std::ifstream in(c.dir() / "system/sphSchemes");
     std::string text((std::istreambuf_iterator<char>(in)), {});
     if (key == "preset") {
@@ -183,7 +225,7 @@ std::vector<Point> run(const StudyCase& sc, const Setting& setting, int n) {
     cases::TestCase c(sc.tutorial, fmt::format("accuracy.{}.{}.{}", sc.id, setting.id, n));
     sc.setUp(c, n);
     setScheme(c, setting.key, setting.value);
-    const std::size_t particles = c.generate<2>();
+    const std::size_t particles = sc.dimension == 3 ? c.generate<3>() : c.generate<2>();
     const auto start = std::chrono::steady_clock::now();
     const int status = c.run();
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -301,7 +343,7 @@ int main(int argc, char** argv) {
         else if (std::strcmp(argv[k], "-settings") == 0 && k + 1 < argc) onlySettings = std::string(",") + argv[++k] + ",";
         else {
             fmt::print(stderr, "usage: accuracyCost [-smoke] [-out DIR] [-cases taylorGreen,hydrostatic,poiseuille,"
-                               "damBreakP1,surgeFront] [-settings riemannLimiter,weighted0.02,...]\n");
+                               "damBreakP1,surgeFront,spheric2Impact] [-settings riemannLimiter,weighted0.02,...]\n");
             return 2;
         }
     }
@@ -359,12 +401,16 @@ int main(int argc, char** argv) {
         std::ofstream md(out / "accuracy-cost.md");
         fmt::print(md, "# What accuracy costs in time\n\n_{}._\n\n![error against wall time](accuracy-cost.png)\n\n"
                        "Each setting changes one `system/sphSchemes` key of each case's own scheme (Riemann with the "
-                       "low-dissipation limiter, Wendland C2, no filter, dual-criteria time stepping); the rest of "
+                       "low-dissipation limiter, Wendland C2, no filter, dual-criteria time stepping), or the fluid's "
+                       "sound speed; the rest of "
                        "the case stays as it is. Wall time is the solver's alone (not particle generation); the "
                        "rate is fluid particles times acoustic steps per second.\n\n",
                    provenance);
         fmt::print(md, "| setting | sphSchemes |\n|---|---|\n");
-        for (const Setting* s : used) fmt::print(md, "| {} ({}) | `{}: {}` |\n", s->id, s->label, s->key, s->value);
+        for (const Setting* s : used)
+            fmt::print(md, "| {} ({}) | {} |\n", s->id, s->label,
+                       s->key == "soundSpeed" ? fmt::format("c0 times {} (constant/physicalProperties)", s->value)
+                                              : fmt::format("`{}: {}`", s->key, s->value));
         for (const auto& [sc, m] : metrics) {
             const std::string& metric = sc->metrics[m];
             fmt::print(md, "\n## {}: {}\n\n{}.\n\n| setting | {} | particles | wall s | particle-steps/s | error | order |\n"
