@@ -527,8 +527,8 @@ void sphericDamBreak(Report& report, bool full) {
         {"P4 impulse", "outside issue 14's 20 %: " + lowFace},
         {"H1", "outside issue 14's 2 cm: the water thrown over the box reads as a level from 0.75 s, before the record's "
                "water arrives at 0.92 s"},
-        {"H2", "outside issue 14's 2 cm: the lattice's column is 0.56 m (27.5 spacings filled by 28), H4 reads 1 cm high at t = 0"},
-        {"H3", "outside issue 14's 2 cm: the lattice's column is 0.56 m (27.5 spacings filled by 28), H4 reads 1 cm high at t = 0"}};
+        {"H2", "outside issue 14's 2 cm: in front of the box the level is 1.8 cm low while the water runs up the face "
+               "(0.5-1.6 s), then 4.9 cm high as it falls back (1.6-2.5 s)"}};
     // A bounded row at dx = 0.02 m unless Sluice is still outside the bound; report only otherwise.
     auto add = [&](double dx, const std::string& key, const std::string& metric, double value, double reference, double bound,
                    const std::string& note) {
