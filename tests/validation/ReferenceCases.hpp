@@ -452,7 +452,8 @@ inline Series heights(const cases::TestCase& c) {
     return s;
 }
 
-// The raw 1 kHz record's peak (Pa) and arrival (s) of sensor `name` (P1 ... P4).
+// The raw 1 kHz record's peak and arrival (s) of sensor `name`: P1-P4 (Pa; first p > 500 Pa) or H1-H4 (m; first
+// H > 0.02 m).
 struct RawSensor {
     double peak, arrival;
 };
