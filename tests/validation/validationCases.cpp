@@ -537,10 +537,10 @@ void sphericDamBreak(Report& report, bool full) {
         else if (open != outside.end()) report.add(reported(name, metric, value, reference, open->second, note));
         else report.add({name, metric, value, reference, bound, note});
     };
-    // The accuracy-cost study (docs/accuracy-cost/impact) finds the 10 ms peaks set by the dissipation, not by the
-    // sound speed; no bound until what overshoots is found.
-    const std::string peakWhy = "issue 14: the 10 ms peaks fall with the Riemann dissipation (limiter eta 10), not with "
-                                "the sound speed (docs/accuracy-cost/impact)";
+    // In the accuracy-cost study (docs/accuracy-cost/impact) the 10 ms peaks' error falls with the dissipation and
+    // hardly with the sound speed; no bound until what overshoots is found.
+    const std::string peakWhy = "issue 14: the 10 ms peaks' error falls with the Riemann dissipation (limiter eta 10), "
+                                "hardly with the sound speed (docs/accuracy-cost/impact)";
     const std::string record = s2::recordFile.string();
     std::vector<std::vector<std::string>> pressurePlots(4), heightPlots(4);
     for (std::size_t k = 0; k < 4; ++k) {
