@@ -517,7 +517,8 @@ void sphericDamBreak(Report& report, bool full) {
     const double end = full ? s2::recordEnd : 0.7, boundedDx = 0.02;
     const s2::Series recordP = s2::recordPressures(), recordH = s2::recordHeights();
     const std::string coarse = "the bounds are set for dx = 0.02 m";
-    const std::string lateFront = "the front is late from the start (H3 by 32 ms), not through the sound speed or wall friction";
+    const std::string lateFront = "the front's thin tip is late (at H3 its first water by 56 ms, its 5 cm level by 6 ms), "
+                                  "not through the sound speed or wall friction";
     const std::string lowFace = "the water runs up the face in a thin sheet and less of it piles up in front of the box: "
                                 "the pressure falls up the face 3-4 times as fast as rho g, the record's hardly";
     const std::map<std::string, std::string> outside = {
