@@ -417,6 +417,7 @@ namespace spheric2 {
 inline const std::filesystem::path recordFile = dataDir / "spheric_test2_kleefsman2005_exp_10ms.csv";
 inline const std::filesystem::path sensorsFile = dataDir / "spheric_test2_probes_and_peaks.csv";
 inline constexpr double arrivalPressure = 500;   // Pa: the sensors' file's definition of the arrival
+inline constexpr double arrivalHeight = 0.02;    // m: the same for the gauges
 inline constexpr double impactWindow = 0.2;      // s from each sensor's own arrival: the first impact's impulse
 inline constexpr double recordEnd = 6;           // s: the experiment's run
 
@@ -452,8 +453,8 @@ inline Series heights(const cases::TestCase& c) {
     return s;
 }
 
-// The raw 1 kHz record's peak and arrival (s) of sensor `name`: P1-P4 (Pa; first p > 500 Pa) or H1-H4 (m; first
-// H > 0.02 m).
+// The raw 1 kHz record's peak and arrival (s) of sensor `name`: P1-P4 (Pa; first p > arrivalPressure) or H1-H4
+// (m; first H > arrivalHeight).
 struct RawSensor {
     double peak, arrival;
 };
@@ -476,16 +477,20 @@ inline double impulse(const std::vector<double>& t, const std::vector<double>& p
     return sum;
 }
 
+// The first time at which a signal exceeds `threshold`; NaN if it never does.
+inline double firstAbove(const std::vector<double>& t, const std::vector<double>& v, double threshold) {
+    const auto first = std::find_if(v.begin(), v.end(), [threshold](double x) { return x > threshold; });
+    return first == v.end() ? std::nan("") : t[static_cast<std::size_t>(first - v.begin())];
+}
+
 // The first impact on a pressure signal: its arrival (first p > arrivalPressure), its peak, and its impulse
 // from the arrival.
 struct Impact {
     double arrival, peak, impulse;
 };
 inline Impact impact(const std::vector<double>& t, const std::vector<double>& p) {
-    const auto first = std::find_if(p.begin(), p.end(), [](double v) { return v > arrivalPressure; });
-    if (first == p.end()) return {std::nan(""), *std::max_element(p.begin(), p.end()), std::nan("")};
-    const double arrival = t[static_cast<std::size_t>(first - p.begin())];
-    return {arrival, *std::max_element(p.begin(), p.end()), impulse(t, p, arrival)};
+    const double arrival = firstAbove(t, p, arrivalPressure);
+    return {arrival, *std::max_element(p.begin(), p.end()), std::isnan(arrival) ? std::nan("") : impulse(t, p, arrival)};
 }
 
 // The first impact in the record's 10 ms bins, from 50 ms before the record's raw arrival to impactWindow after

@@ -557,25 +557,26 @@ void sphericDamBreak(Report& report, bool full) {
         const bool atBound = std::abs(dx - boundedDx) < 1e-9;
         if (!ran(report, c, name, fmt::format("dx = {} m", dx), atBound ? "" : coarse)) continue;
         const s2::Series P = s2::pressures(c), H = s2::heights(c);
+        // A series as CSV: the header, then t and the four sensors' values per row.
+        auto write = [](const std::string& file, const std::string& header, const s2::Series& series) {
+            std::ofstream csv(file);
+            fmt::print(csv, "{}\n", header);
+            for (std::size_t i = 0; i < series.t.size(); ++i)
+                fmt::print(csv, "{:.6g},{:.6g},{:.6g},{:.6g},{:.6g}\n", series.t[i], series.values[0][i], series.values[1][i],
+                           series.values[2][i], series.values[3][i]);
+        };
         const std::string pCsv = (dir / fmt::format("P_dx{}.csv", dx)).string(), hCsv = (dir / fmt::format("H_dx{}.csv", dx)).string();
-        std::ofstream pOut(pCsv), hOut(hCsv);
-        fmt::print(pOut, "# P1-P4 (Pa) on the box's face, dx = {} m: transducers of 9 mm over the solver's wall state, "
-                         "every 1 ms\nt,P1,P2,P3,P4\n", dx);
-        for (std::size_t i = 0; i < P.t.size(); ++i)
-            fmt::print(pOut, "{:.6g},{:.6g},{:.6g},{:.6g},{:.6g}\n", P.t[i], P.values[0][i], P.values[1][i], P.values[2][i], P.values[3][i]);
-        fmt::print(hOut, "# H1-H4 (m), dx = {} m: the free surface on the gauges' vertical lines (fluid fraction 0.5), "
-                         "0 where dry, every 10 ms\nt,H1,H2,H3,H4\n", dx);
-        for (std::size_t i = 0; i < H.t.size(); ++i)
-            fmt::print(hOut, "{:.6g},{:.6g},{:.6g},{:.6g},{:.6g}\n", H.t[i], H.values[0][i], H.values[1][i], H.values[2][i], H.values[3][i]);
+        write(pCsv, fmt::format("# P1-P4 (Pa) on the box's face, dx = {} m: transducers of 9 mm over the solver's wall state, "
+                                "every 1 ms\nt,P1,P2,P3,P4", dx), P);
+        write(hCsv, fmt::format("# H1-H4 (m), dx = {} m: the free surface on the gauges' vertical lines (fluid fraction 0.5), "
+                                "0 where dry, every 10 ms\nt,H1,H2,H3,H4", dx), H);
 
         const std::string at = fmt::format(", dx = {} m", dx);
         for (const std::size_t k : {2, 1}) {   // where the front passes first: H3, then H2
             const std::string gauge = fmt::format("H{}", k + 1);
-            std::size_t i = 0;
-            while (i < H.t.size() && !(H.values[k][i] > 0.02)) ++i;
-            report.add(reported(name, gauge + " arrival (s, first H > 0.02 m)" + at, i < H.t.size() ? H.t[i] : std::nan(""),
-                                s2::rawSensor(gauge).arrival, "where the front's lateness starts; issue 14 bounds P1's arrival",
-                                "the raw record's"));
+            report.add(reported(name, fmt::format("{} arrival (s, first H > {} m){}", gauge, s2::arrivalHeight, at),
+                                s2::firstAbove(H.t, H.values[k], s2::arrivalHeight), s2::rawSensor(gauge).arrival,
+                                "where the front's lateness starts; issue 14 bounds P1's arrival", "the raw record's"));
         }
         for (std::size_t k = 0; k < 4; ++k) {
             const std::string sensor = fmt::format("P{}", k + 1);
