@@ -291,18 +291,41 @@ template <int D> void Simulation<D>::computeDivergenceCorrection() {
 }
 
 // Caches the pair geometry and, from the same distances, keeps the closest pair of the run (the clumping monitor).
+// Without a periodic axis a row is one loop over plain numbers, which vectorises: the square root and the
+// division of each pair are then four at a time.
 template <int D> void Simulation<D>::cachePairGeometry() {
     const auto& P = particles_;
     const auto& ns = neighbours_;
     pairCache_.resize(ns.listSize());
+    bool periodic = false;
+    for (int k = 0; k < D; ++k) periodic = periodic || grid_.periodic[k];
     const double closest = minOf(P.nFluid, [&](std::size_t i) {
-        double r = std::numeric_limits<double>::infinity();
-        ns.forEachNeighbour(i, P.pos, Row::all, [&](const Neighbour<D>& n) {
-            const auto g = pairGeometry(n.d, kernel_);
-            pairCache_[n.k] = CompactGeometry<D>::from(g);
-            r = std::min(r, g.r);
-        });
-        return r;
+        double rMin = std::numeric_limits<double>::infinity();
+        if (periodic) {
+            ns.forEachNeighbour(i, P.pos, Row::all, [&](const Neighbour<D>& n) {
+                const auto g = pairGeometry(n.d, kernel_);
+                pairCache_[n.k] = CompactGeometry<D>::from(g);
+                rMin = std::min(rMin, g.r);
+            });
+            return rMin;
+        }
+        const std::uint32_t* list = ns.neighbours();
+        const double* x = P.pos.data()->data();
+        CompactGeometry<D>* cache = pairCache_.data();
+        const Kernel kernel = kernel_;
+        double xi[D];
+        for (int d = 0; d < D; ++d) xi[d] = x[D * i + d];
+#pragma omp simd reduction(min : rMin)
+        for (std::size_t k = ns.rowBegin(i); k < ns.rowEnd(i); ++k) {
+            const std::uint32_t j = list[k];
+            double sep[D], r2 = 0;
+            for (int d = 0; d < D; ++d) sep[d] = xi[d] - x[D * j + d], r2 += sep[d] * sep[d];
+            const double r = std::sqrt(r2), inverse = -1.0 / r;
+            for (int d = 0; d < D; ++d) cache[k].e[d] = float(sep[d] * inverse);
+            cache[k].r = float(r), cache[k].dW = float(kernel.dW(r));
+            rMin = std::min(rMin, r);
+        }
+        return rMin;
     });
     stats_.closestPair = std::min(stats_.closestPair, closest);
 }

@@ -59,21 +59,15 @@ template <int D> void NeighbourSearch<D>::binParticles(const std::vector<Vec<D>>
 // cutoff-wide cells). Cells are numbered with x fastest, so the five cells of a stencil row are one contiguous
 // range of the cell order (two ranges where a periodic x axis wraps).
 template <int D>
-template <class Visit>
-void NeighbourSearch<D>::forEachCandidate(const Vec<D>& x, const std::vector<Vec<D>>& pos, Visit&& visit) const {
+template <class Scan>
+void NeighbourSearch<D>::forEachStencilRange(const Vec<D>& x, Scan&& scan) const {
     std::array<std::int64_t, D> home;
     for (int k = 0; k < D; ++k) {
         const auto c = static_cast<std::int64_t>(std::floor((x[k] - box_.lo[k]) / cellSize_[k]));
         // Outside the box: wrapped on a periodic axis, binned into the border cell otherwise.
         home[k] = box_.periodic[k] ? ((c % cells_[k]) + cells_[k]) % cells_[k] : std::clamp<std::int64_t>(c, 0, cells_[k] - 1);
     }
-    const double cut2 = cutoff_ * cutoff_;
-    auto scan = [&](std::int64_t firstCell, std::int64_t lastCell) {
-        for (std::uint32_t m = cellStart_[firstCell], end = cellStart_[lastCell + 1]; m < end; ++m) {
-            const std::uint32_t j = order_[m];
-            if (box_.separation(x, pos[j]).squaredNorm() < cut2) visit(j);
-        }
-    };
+    auto cells = [&](std::int64_t firstCell, std::int64_t lastCell) { scan(cellStart_[firstCell], cellStart_[lastCell + 1]); };
     constexpr int rows = D == 2 ? 5 : 25;
     for (int s = 0; s < rows; ++s) {
         std::int64_t rowIndex = 0;   // cell index of the row at x = 0
@@ -92,15 +86,15 @@ void NeighbourSearch<D>::forEachCandidate(const Vec<D>& x, const std::vector<Vec
         rowIndex *= cells_[0];
         const std::int64_t lo = home[0] - 2, hi = home[0] + 2, n = cells_[0];
         if (!box_.periodic[0]) {
-            scan(rowIndex + std::max<std::int64_t>(lo, 0), rowIndex + std::min(hi, n - 1));
+            cells(rowIndex + std::max<std::int64_t>(lo, 0), rowIndex + std::min(hi, n - 1));
         } else if (lo < 0) {
-            scan(rowIndex, rowIndex + hi);
-            scan(rowIndex + lo + n, rowIndex + n - 1);
+            cells(rowIndex, rowIndex + hi);
+            cells(rowIndex + lo + n, rowIndex + n - 1);
         } else if (hi >= n) {
-            scan(rowIndex + lo, rowIndex + n - 1);
-            scan(rowIndex, rowIndex + hi - n);
+            cells(rowIndex + lo, rowIndex + n - 1);
+            cells(rowIndex, rowIndex + hi - n);
         } else {
-            scan(rowIndex + lo, rowIndex + hi);
+            cells(rowIndex + lo, rowIndex + hi);
         }
     }
 }
@@ -119,27 +113,61 @@ void NeighbourSearch<D>::build(const std::vector<Vec<D>>& pos, const std::vector
         slotStart_.assign(blocks + 1, 0);   // empty slots: the first pass only counts
         list_.clear();
     }
+    const double cut2 = cutoff_ * cutoff_;
+    const bool periodic = std::find(box_.periodic.begin(), box_.periodic.end(), true) != box_.periodic.end();
     for (int attempt = 0; attempt < 2; ++attempt) {
         std::atomic<bool> overflow{false};
         tbb::parallel_for(tbb::blocked_range<std::size_t>(0, blocks, 1), [&](const auto& r) {
-            std::vector<std::uint32_t>& walls = wallScratch_.local();
+            auto& [near, walls] = rowScratch_.local();
             for (std::size_t b = r.begin(); b != r.end(); ++b) {
                 std::size_t at = slotStart_[b];
                 const std::size_t slotEnd = slotStart_[b + 1];
                 for (std::size_t i = b * blockSize, end = std::min(rows, i + blockSize); i < end; ++i) {
-                    rowStart_[i] = at;
-                    walls.clear();
-                    std::uint32_t nf = 0;
-                    forEachCandidate(pos[i], pos, [&](std::uint32_t j) {
-                        if (j == i) return;
-                        if (kind[j] == Kind::wall) walls.push_back(j);
-                        else if (at + nf++ < slotEnd) list_[at + nf - 1] = j;
+                    // The candidates within the cutoff, written without a branch: about half the candidates
+                    // are in, and a branch on each would be mispredicted as often as not.
+                    const Vec<D> x = pos[i];
+                    std::size_t count = 0;
+                    forEachStencilRange(x, [&](std::uint32_t first, std::uint32_t last) {
+                        if (near.size() < count + (last - first)) near.resize(2 * (count + last - first));
+                        // Locals, not the captured references, so that the loop keeps them in registers.
+                        std::uint32_t* out = near.data();
+                        const std::uint32_t* order = order_.data();
+                        const Vec<D>* at = pos.data();
+                        const Vec<D> xi = x;
+                        const double c2 = cut2;
+                        const auto self = static_cast<std::uint32_t>(i);
+                        std::size_t n = count;
+                        if (periodic)
+                            for (std::uint32_t m = first; m < last; ++m) {
+                                const std::uint32_t j = order[m];
+                                out[n] = j;
+                                n += (box_.separation(xi, at[j]).squaredNorm() < c2) & (j != self);
+                            }
+                        else
+                            for (std::uint32_t m = first; m < last; ++m) {
+                                const std::uint32_t j = order[m];
+                                out[n] = j;
+                                n += ((xi - at[j]).squaredNorm() < c2) & (j != self);
+                            }
+                        count = n;
                     });
+                    // Fluid neighbours first, in place, then the walls; both in the order found.
+                    if (walls.size() < count) walls.resize(count);
+                    std::uint32_t nf = 0, nw = 0;
+                    for (std::size_t c = 0; c < count; ++c) {
+                        const std::uint32_t j = near[c];
+                        const bool wall = kind[j] == Kind::wall;
+                        near[nf] = j, walls[nw] = j;
+                        nf += !wall, nw += wall;
+                    }
+                    rowStart_[i] = at;
                     fluidCount_[i] = nf;
-                    wallCount_[i] = static_cast<std::uint32_t>(walls.size());
-                    for (std::size_t w = 0; w < walls.size(); ++w)
-                        if (at + nf + w < slotEnd) list_[at + nf + w] = walls[w];
-                    at += nf + walls.size();
+                    wallCount_[i] = nw;
+                    if (at + nf + nw <= slotEnd) {
+                        std::copy_n(near.begin(), nf, list_.begin() + static_cast<std::ptrdiff_t>(at));
+                        std::copy_n(walls.begin(), nw, list_.begin() + static_cast<std::ptrdiff_t>(at + nf));
+                    }
+                    at += nf + nw;
                 }
                 if (at > slotEnd) overflow = true;
             }

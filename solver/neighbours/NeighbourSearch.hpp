@@ -12,6 +12,7 @@
 #include <array>
 #include <cstdint>
 #include <tuple>
+#include <utility>
 #include <vector>
 
 namespace sluice {
@@ -80,7 +81,8 @@ public:
 private:
     std::int64_t cellOf(const Vec<D>& x) const;
     void binParticles(const std::vector<Vec<D>>& pos);
-    template <class Visit> void forEachCandidate(const Vec<D>& x, const std::vector<Vec<D>>& pos, Visit&& visit) const;
+    // Calls scan(first, last) for each range [first, last) of order_ that the cell stencil around x covers.
+    template <class Scan> void forEachStencilRange(const Vec<D>& x, Scan&& scan) const;
 
     Box<D> box_;
     double cutoff_;
@@ -95,7 +97,8 @@ private:
     static constexpr std::size_t blockSize = 256;
     std::vector<std::size_t> slotStart_;        // block b writes its rows into list_[slotStart_[b], slotStart_[b+1])
     std::vector<std::uint32_t> permutation_;
-    tbb::enumerable_thread_specific<std::vector<std::uint32_t>> wallScratch_;
+    // Per thread: a row's neighbours as found, and its wall neighbours.
+    tbb::enumerable_thread_specific<std::pair<std::vector<std::uint32_t>, std::vector<std::uint32_t>>> rowScratch_;
     std::tuple<std::vector<Vec<D>>, std::vector<double>, std::vector<std::int64_t>, std::vector<std::int32_t>,
                std::vector<Kind>>
         reorderScratch_;
