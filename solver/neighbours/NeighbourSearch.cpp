@@ -132,7 +132,7 @@ void NeighbourSearch<D>::build(const std::vector<Vec<D>>& pos, const std::vector
                         // Locals, not the captured references, so that the loop keeps them in registers.
                         std::uint32_t* out = near.data();
                         const std::uint32_t* order = order_.data();
-                        const Vec<D>* at = pos.data();
+                        const Vec<D>* positions = pos.data();
                         const Vec<D> xi = x;
                         const double c2 = cut2;
                         const auto self = static_cast<std::uint32_t>(i);
@@ -141,13 +141,13 @@ void NeighbourSearch<D>::build(const std::vector<Vec<D>>& pos, const std::vector
                             for (std::uint32_t m = first; m < last; ++m) {
                                 const std::uint32_t j = order[m];
                                 out[n] = j;
-                                n += (box_.separation(xi, at[j]).squaredNorm() < c2) & (j != self);
+                                n += (box_.separation(xi, positions[j]).squaredNorm() < c2) & (j != self);
                             }
                         else
                             for (std::uint32_t m = first; m < last; ++m) {
                                 const std::uint32_t j = order[m];
                                 out[n] = j;
-                                n += ((xi - at[j]).squaredNorm() < c2) & (j != self);
+                                n += ((xi - positions[j]).squaredNorm() < c2) & (j != self);
                             }
                         count = n;
                     });
