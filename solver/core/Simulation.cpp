@@ -296,7 +296,14 @@ template <int D> void Simulation<D>::computeDivergenceCorrection() {
 template <int D> void Simulation<D>::cachePairGeometry() {
     const auto& P = particles_;
     const auto& ns = neighbours_;
-    pairCache_.resize(ns.listSize());
+    auto& offset = pairCache_.offset;
+    offset.resize(P.nFluid);
+    std::size_t pairs = 0;
+    for (std::size_t i = 0; i < P.nFluid; ++i) {
+        offset[i] = ns.rowBegin(i) - pairs;
+        pairs += ns.rowEnd(i) - ns.rowBegin(i);
+    }
+    pairCache_.pairs.resize(pairs);
     bool periodic = false;
     for (int k = 0; k < D; ++k) periodic = periodic || grid_.periodic[k];
     const double closest = minOf(P.nFluid, [&](std::size_t i) {
@@ -304,14 +311,15 @@ template <int D> void Simulation<D>::cachePairGeometry() {
         if (periodic) {
             ns.forEachNeighbour(i, P.pos, Row::all, [&](const Neighbour<D>& n) {
                 const auto g = pairGeometry(n.d, kernel_);
-                pairCache_[n.k] = CompactGeometry<D>::from(g);
+                pairCache_.pairs[n.k - offset[i]] = CompactGeometry<D>::from(g);
                 rMin = std::min(rMin, g.r);
             });
             return rMin;
         }
         const std::uint32_t* list = ns.neighbours();
         const double* x = P.pos.data()->data();
-        CompactGeometry<D>* cache = pairCache_.data();
+        CompactGeometry<D>* cache = pairCache_.pairs.data();
+        const std::size_t shift = offset[i];
         const Kernel kernel = kernel_;
         double xi[D];
         for (int d = 0; d < D; ++d) xi[d] = x[D * i + d];
@@ -321,8 +329,9 @@ template <int D> void Simulation<D>::cachePairGeometry() {
             double sep[D], r2 = 0;
             for (int d = 0; d < D; ++d) sep[d] = xi[d] - x[D * j + d], r2 += sep[d] * sep[d];
             const double r = std::sqrt(r2), inverse = -1.0 / r;
-            for (int d = 0; d < D; ++d) cache[k].e[d] = float(sep[d] * inverse);
-            cache[k].r = float(r), cache[k].dW = float(kernel.dW(r));
+            CompactGeometry<D>& c = cache[k - shift];
+            for (int d = 0; d < D; ++d) c.e[d] = float(sep[d] * inverse);
+            c.r = float(r), c.dW = float(kernel.dW(r));
             rMin = std::min(rMin, r);
         }
         return rMin;
@@ -366,7 +375,7 @@ template <int D> void Simulation<D>::acousticStep(double dt) {
     bool periodic = false;
     for (int k = 0; k < D; ++k) periodic = periodic || grid_.periodic[k];
     auto withGeometry = [&](const auto& fluids) {
-        if (setup_.schemes.geometry == GeometryMode::frozen) acousticStep(dt, CachedGeometry<D>{pairCache_.data()}, fluids);
+        if (setup_.schemes.geometry == GeometryMode::frozen) acousticStep(dt, CachedGeometry<D>(pairCache_), fluids);
         else if (periodic) acousticStep(dt, LiveGeometry<D, true>{particles_.pos.data(), &grid_, &kernel_}, fluids);
         else acousticStep(dt, LiveGeometry<D, false>{particles_.pos.data(), &grid_, &kernel_}, fluids);
     };
@@ -427,7 +436,7 @@ template <int D> std::size_t Simulation<D>::memoryBytes() const {
     const std::size_t perParticle = 3 * sizeof(Vec<D>) + 4 * sizeof(double) + 8 + 4 + 1;   // ... id, material, kind
     return particles_.size() * perParticle + neighbours_.memoryBytes() +
            (accPrior_.capacity() + posAtBuild_.capacity()) * sizeof(Vec<D>) +
-           pairCache_.capacity() * sizeof(CompactGeometry<D>) + correction_.capacity() * sizeof(correction_[0]) + (scratch_.capacity() + volume_.capacity()) * sizeof(double);
+           pairCache_.pairs.capacity() * sizeof(CompactGeometry<D>) + pairCache_.offset.capacity() * sizeof(std::size_t) + correction_.capacity() * sizeof(correction_[0]) + (scratch_.capacity() + volume_.capacity()) * sizeof(double);
 }
 
 template class Simulation<2>;

@@ -124,7 +124,7 @@ private:
     std::vector<Vec<D>> accPrior_;       // acceleration without pressure (gravity, viscosity), per advection step
     Vec<D> gravity_;
     Vec<D> hydrostaticGravity_;          // of the advection step
-    std::vector<CompactGeometry<D>> pairCache_;   // frozen mode: the pair geometry of the advection step
+    PairCache<D> pairCache_;   // frozen mode: the pair geometry of the advection step
     std::vector<Vec<D>> posAtBuild_;           // updated mode: positions the lists were built at
     std::vector<Eigen::Matrix<double, D, D>> correction_;   // divergence correction B_i of the advection step
     std::vector<Vec<D>> wallNormal_;           // unit normal from the walls into the fluid, per fluid particle

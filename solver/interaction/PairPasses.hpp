@@ -12,6 +12,7 @@
 #include "neighbours/NeighbourSearch.hpp"
 
 #include <cmath>
+#include <vector>
 
 namespace sluice {
 
@@ -47,10 +48,19 @@ template <int D> struct CompactGeometry {
     }
 };
 
+// The frozen geometry of every row, stored without the list's headroom between blocks of rows: the pair at
+// list position k of row i is pairs[k - offset[i]].
+template <int D> struct PairCache {
+    std::vector<CompactGeometry<D>> pairs;
+    std::vector<std::size_t> offset;
+};
+
 template <int D> struct CachedGeometry {
     const CompactGeometry<D>* cache;
-    PairNumbers<D> numbers(std::size_t, std::size_t k, std::uint32_t) const {
-        const CompactGeometry<D>& c = cache[k];
+    const std::size_t* offset;
+    explicit CachedGeometry(const PairCache<D>& c) : cache(c.pairs.data()), offset(c.offset.data()) {}
+    PairNumbers<D> numbers(std::size_t i, std::size_t k, std::uint32_t) const {
+        const CompactGeometry<D>& c = cache[k - offset[i]];
         PairNumbers<D> g;   // member by member: an aggregate initialiser would copy e as a block
         for (int d = 0; d < D; ++d) g.e[d] = c.e[d];
         g.r = c.r, g.dW = c.dW;
