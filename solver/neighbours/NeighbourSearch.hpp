@@ -35,8 +35,8 @@ template <int D> struct Box {
 };
 
 // One neighbour j of a fluid particle i, as forEachNeighbour hands it over: its place k in the list (for arrays
-// indexed like the list, the pair cache), whether it is a wall particle, and the separation x_i - x_j (the minimum
-// image on periodic axes).
+// indexed by it, such as the pair cache through its row offsets), whether it is a wall particle, and the
+// separation x_i - x_j (the minimum image on periodic axes).
 template <int D> struct Neighbour {
     std::size_t k;
     std::uint32_t j;
