@@ -304,8 +304,7 @@ template <int D> void Simulation<D>::cachePairGeometry() {
         pairs += ns.rowEnd(i) - ns.rowBegin(i);
     }
     pairCache_.pairs.resize(pairs);
-    bool periodic = false;
-    for (int k = 0; k < D; ++k) periodic = periodic || grid_.periodic[k];
+    const bool periodic = grid_.anyPeriodic();
     const double closest = minOf(P.nFluid, [&](std::size_t i) {
         double rMin = std::numeric_limits<double>::infinity();
         if (periodic) {
@@ -372,8 +371,7 @@ template <int D> void Simulation<D>::advance(double tStop, const std::function<v
 }
 
 template <int D> void Simulation<D>::acousticStep(double dt) {
-    bool periodic = false;
-    for (int k = 0; k < D; ++k) periodic = periodic || grid_.periodic[k];
+    const bool periodic = grid_.anyPeriodic();
     auto withGeometry = [&](const auto& fluids) {
         if (setup_.schemes.geometry == GeometryMode::frozen) acousticStep(dt, CachedGeometry<D>(pairCache_), fluids);
         else if (periodic) acousticStep(dt, LiveGeometry<D, true>{particles_.pos.data(), &grid_, &kernel_}, fluids);

@@ -114,7 +114,7 @@ void NeighbourSearch<D>::build(const std::vector<Vec<D>>& pos, const std::vector
         list_.clear();
     }
     const double cut2 = cutoff_ * cutoff_;
-    const bool periodic = std::find(box_.periodic.begin(), box_.periodic.end(), true) != box_.periodic.end();
+    const bool periodic = box_.anyPeriodic();
     for (int attempt = 0; attempt < 2; ++attempt) {
         std::atomic<bool> overflow{false};
         tbb::parallel_for(tbb::blocked_range<std::size_t>(0, blocks, 1), [&](const auto& r) {

@@ -9,6 +9,7 @@
 
 #include <tbb/enumerable_thread_specific.h>
 
+#include <algorithm>
 #include <array>
 #include <cstdint>
 #include <tuple>
@@ -22,6 +23,7 @@ template <int D> struct Box {
     std::array<bool, D> periodic{};
 
     Vec<D> length() const { return hi - lo; }
+    bool anyPeriodic() const { return std::find(periodic.begin(), periodic.end(), true) != periodic.end(); }
     // Minimum-image separation on the periodic axes.
     Vec<D> separation(const Vec<D>& a, const Vec<D>& b) const {
         Vec<D> d = a - b;
