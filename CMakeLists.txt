@@ -27,6 +27,19 @@ find_package(fmt REQUIRED)
 # Debian 12's VTK fails a bare find_package(VTK): name the components used.
 find_package(VTK 9 REQUIRED COMPONENTS CommonCore CommonDataModel CommonTransforms IOXML IOGeometry
              FiltersCore FiltersGeneral FiltersSources)
+# Runs over several processes (sluice -parallel): Open MPI and Zoltan, on where both are found.
+find_package(MPI COMPONENTS CXX QUIET)
+find_package(Zoltan CONFIG QUIET)
+if(MPI_CXX_FOUND AND Zoltan_FOUND)
+  set(mpiDefault ON)
+else()
+  set(mpiDefault OFF)
+endif()
+option(SLUICE_MPI "Build with MPI and Zoltan (domain decomposition, sluice -parallel)" ${mpiDefault})
+if(SLUICE_MPI AND NOT (MPI_CXX_FOUND AND Zoltan_FOUND))
+  message(FATAL_ERROR "SLUICE_MPI needs Open MPI and Zoltan: apt-get install libopenmpi-dev openmpi-bin libtrilinos-zoltan-dev")
+endif()
+message(STATUS "Sluice with MPI (-parallel): ${SLUICE_MPI}")
 
 add_compile_options(-Wall -Wextra)
 # The pair loops' `omp simd` reductions (no OpenMP runtime: TBB runs the threads). Sluice neither reads errno

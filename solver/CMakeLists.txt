@@ -22,6 +22,13 @@ add_library(sluice SHARED
   app/RunCase.cpp
   app/TimeLoop.cpp
 )
+if(SLUICE_MPI)
+  target_sources(sluice PRIVATE parallel/MpiSession.cpp parallel/ZoltanDecomposition.cpp)
+  target_include_directories(sluice PRIVATE ${Zoltan_INCLUDE_DIRS})
+  target_link_libraries(sluice PRIVATE MPI::MPI_CXX ${Zoltan_LIBRARIES})
+else()
+  target_sources(sluice PRIVATE parallel/WithoutMpi.cpp)
+endif()
 target_include_directories(sluice PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(sluice PUBLIC Eigen3::Eigen yaml-cpp fmt::fmt TBB::tbb
                       VTK::CommonCore VTK::CommonDataModel VTK::IOXML)

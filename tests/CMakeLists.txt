@@ -87,3 +87,12 @@ target_link_libraries(accuracyCost PRIVATE sluice sluiceParticleGenerator GTest:
 target_compile_definitions(accuracyCost PRIVATE SLUICE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_test(NAME accuracyCost COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/accuracy/runAccuracyCost -smoke ${CMAKE_BINARY_DIR}/accuracy-smoke)
 set_tests_properties(accuracyCost PROPERTIES LABELS accuracy TIMEOUT 900 ENVIRONMENT SLUICE_BUILD=${CMAKE_BINARY_DIR})
+# Decomposed runs (sluice -parallel, with MPI): every tutorial, shortened, on 1, 2 and 3 processes against the
+# serial run to the bit; a process killed mid-run and the restart on another number of processes.
+if(SLUICE_MPI)
+  add_executable(compareTimes parallel/compareTimes.cpp)
+  target_link_libraries(compareTimes PRIVATE sluice)
+  add_test(NAME decomposed COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/parallel/testDecomposed.sh
+           $<TARGET_FILE_DIR:sluiceSolver> ${PROJECT_SOURCE_DIR})
+  set_tests_properties(decomposed PROPERTIES LABELS parallel TIMEOUT 900)
+endif()

@@ -109,14 +109,24 @@ CaseTime<D> readCaseTime(const fs::path& caseDir, const CaseSetup& base, const s
 
 template <int D>
 LoadedCase<D> loadCase(const fs::path& caseDir, const ControlDict& control, const CaseSetup& base,
-                       const std::string& startName, std::ostream& log) {
+                       const std::string& startName, std::ostream& log, const Communicator* world,
+                       double imbalanceTolerance) {
     auto [setup, start, grid] = readCaseTime<D>(caseDir, base, startName);
     LoadedCase<D> c{startName, nullptr, {}};
     setup.acousticStep = control.deltaT;
     checkParticles(setup, start.particles, startName, log);
+    std::unique_ptr<Decomposition<D>> decomposition;
+    if (world) {
+        // A floating body sums the fluid's force on it over its neighbours, which a decomposition spreads.
+        for (const auto& wall : setup.physics.walls)
+            if (wall.floating)
+                setup.physicsDict.sub("walls").sub(wall.name).fail(
+                    "floating", "floating bodies do not run decomposed yet: run this case without -parallel");
+        decomposition = makeDecomposition<D>(*world, grid, imbalanceTolerance);
+    }
     try {
         c.simulation = std::make_unique<Simulation<D>>(setup, std::move(start.particles), grid, start.info.time,
-                                                       start.info.step, std::move(start.bodies));
+                                                       start.info.step, std::move(start.bodies), std::move(decomposition));
     } catch (const std::invalid_argument& e) {   // a grid the neighbour search cannot build
         throw CaseError(fmt::format("constant/physicalProperties: key 'domain': {}", e.what()));
     }
@@ -133,7 +143,9 @@ LoadedCase<D> loadCase(const fs::path& caseDir, const ControlDict& control, cons
 
 template CaseTime<2> readCaseTime<2>(const fs::path&, const CaseSetup&, const std::string&);
 template CaseTime<3> readCaseTime<3>(const fs::path&, const CaseSetup&, const std::string&);
-template LoadedCase<2> loadCase<2>(const fs::path&, const ControlDict&, const CaseSetup&, const std::string&, std::ostream&);
-template LoadedCase<3> loadCase<3>(const fs::path&, const ControlDict&, const CaseSetup&, const std::string&, std::ostream&);
+template LoadedCase<2> loadCase<2>(const fs::path&, const ControlDict&, const CaseSetup&, const std::string&,
+                                   std::ostream&, const Communicator*, double);
+template LoadedCase<3> loadCase<3>(const fs::path&, const ControlDict&, const CaseSetup&, const std::string&,
+                                   std::ostream&, const Communicator*, double);
 
 } // namespace sluice

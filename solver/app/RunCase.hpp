@@ -1,15 +1,21 @@
 #pragma once
 // Runs a case directory from its start time to its end: what the `sluice` application does.
+#include "parallel/Communicator.hpp"
+
 #include <filesystem>
 #include <iosfwd>
 
 namespace sluice {
 
 struct RunOptions {
-    int threads = 0;            // 0: all cores
+    int threads = 0;                        // 0: all cores, per process
+    const Communicator* world = nullptr;    // -parallel: the processes the domain is decomposed over
+    double imbalanceTolerance = 0.05;       // repartition when a process holds this much more fluid than the mean
 };
 
-// Returns the exit status: 0 on success. Case errors are thrown as CaseError before any work starts.
+// Returns the exit status: 0 on success. Case errors are thrown as CaseError before any work starts; in a
+// decomposed run by the root alone (the other processes return 1), and a failure during the run ends every
+// process at once (Communicator::abort). Only the root writes the log.
 int runCase(const std::filesystem::path& caseDir, const RunOptions& options, std::ostream& log);
 
 // The run keeps a copy of the state every this many advection steps: when a stability check fails, it writes

@@ -25,21 +25,29 @@ std::string duration(double seconds) {
     return fmt::format("{}s", s);
 }
 
-// The stability checks of the last step: which failed, and at which particles; empty when all pass.
-template <int D> std::string failedCheck(const Simulation<D>& sim, const ControlDict& control) {
+// The stability checks of the last step: whether one failed, and which and at which particle. In a decomposed run
+// the checks are over all processes, and only the process holding the particle named has the message.
+struct Check {
+    bool failed = false;
+    std::string message;
+};
+
+template <int D> Check failedCheck(const Simulation<D>& sim, const ControlDict& control) {
     const StepStatistics& s = sim.statistics();
     const auto& P = sim.particles();
+    auto holds = [](std::size_t i) { return i != StepStatistics::none; };
     auto at = [&](std::size_t i) { return fmt::format("particle {} at [{:.6g}]", P.id[i], fmt::join(P.pos[i], ", ")); };
     if (!s.finite)
-        return fmt::format("the solution became non-finite (NaN or Inf): {} has rho = {}, |v| = {}",
-                           at(s.firstNonFinite), P.rho[s.firstNonFinite], P.vel[s.firstNonFinite].norm());
+        return {true, holds(s.firstNonFinite) ? fmt::format("the solution became non-finite (NaN or Inf): {} has rho = {}, |v| = {}",
+                                                            at(s.firstNonFinite), P.rho[s.firstNonFinite], P.vel[s.firstNonFinite].norm()) : ""};
     if (s.escaped > 0)
-        return fmt::format("{} fluid particle(s) left the domain [{:.6g}] to [{:.6g}], the first {}", s.escaped,
-                           fmt::join(sim.grid().lo, ", "), fmt::join(sim.grid().hi, ", "), at(s.firstEscaped));
+        return {true, holds(s.firstEscaped) ? fmt::format("{} fluid particle(s) left the domain [{:.6g}] to [{:.6g}], the first {}",
+                                                          s.escaped, fmt::join(sim.grid().lo, ", "), fmt::join(sim.grid().hi, ", "),
+                                                          at(s.firstEscaped)) : ""};
     if (s.densityError > control.maxDensityError)
-        return fmt::format("the density error |rho/rho0 - 1| = {:.3g} at {} exceeds maxDensityError {} of "
-                           "system/controlDict", s.densityError, at(s.densityWorst), control.maxDensityError);
-    return "";
+        return {true, holds(s.densityWorst) ? fmt::format("the density error |rho/rho0 - 1| = {:.3g} at {} exceeds maxDensityError {} of "
+                                                          "system/controlDict", s.densityError, at(s.densityWorst), control.maxDensityError) : ""};
+    return {};
 }
 
 template <int D> TimeInfo info(const Simulation<D>& sim) {
@@ -54,7 +62,10 @@ template <int D>
 TimeLoop<D>::TimeLoop(const fs::path& caseDir, const ControlDict& control, LoadedCase<D>& loaded, std::ostream& log) :
     caseDir_(caseDir), case_(loaded), sim_(*loaded.simulation), runTime_(caseDir, control, sim_.time(), sim_.step()),
     log_(log), writtenTime_(sim_.time()), lastGood_{info(sim_), {}, sim_.grid(), {}}, wallStart_(Clock::now()),
-    lastLog_(wallStart_), t0_(sim_.time()), acoustic0_(sim_.statistics().acousticSteps) {
+    lastLog_(wallStart_), t0_(sim_.time()), acoustic0_(sim_.statistics().acousticSteps),
+    world_(sim_.decomposition() ? &sim_.decomposition()->communicator() : nullptr),
+    fluidParticles_(static_cast<double>(sim_.particles().nFluid)) {
+    if (world_) fluidParticles_ = world_->sum(fluidParticles_);
     for (auto& f : case_.functions)
         if (f->followsSubSteps()) subStepFunctions_.push_back(f.get());
 }
@@ -68,19 +79,20 @@ template <int D> int TimeLoop<D>::run() {
         if (sim_.step() % lastGoodEvery == 0) lastGood_ = {info(sim_), sim_.particles(), sim_.grid(), sim_.bodies()};
         if (subStepFunctions_.empty()) sim_.advance(runTime_.nextStop());
         else sim_.advance(runTime_.nextStop(), [this](double t) { sampleSubStep(t); });
-        if (const std::string failure = failedCheck(sim_, runTime_.control()); !failure.empty())
-            return stopOnFailedCheck(failure);
+        if (const Check check = failedCheck(sim_, runTime_.control()); check.failed)
+            return stopOnFailedCheck(world_ ? world_->firstMessage(check.message) : check.message);
         sample();
-        const bool stopNow = stopSignal.load() != 0;
-        if (const auto message = runTime_.reread(sim_.time()); !message.empty()) fmt::print(log_, "{}\n", message);
+        const int signal = world_ ? static_cast<int>(world_->max(stopSignal.load())) : stopSignal.load();
+        if (rootSays(runTime_.controlChanged()))
+            if (const auto message = runTime_.reread(sim_.time()); !message.empty()) fmt::print(log_, "{}\n", message);
         const StopAt stopAt = runTime_.control().stopAt;
-        if (runTime_.writeTime(sim_.time(), sim_.step()) || runTime_.finished(sim_.time()) || stopNow ||
+        if (rootSays(runTime_.writeTime(sim_.time(), sim_.step())) || runTime_.finished(sim_.time()) || signal != 0 ||
             stopAt == StopAt::writeNow)
             writeCurrent();
         logProgress();
-        if (stopNow) {
-            fmt::print(log_, "Stopped by signal {} at time {}\n", stopSignal.load(), sim_.time());
-            return 128 + stopSignal.load();
+        if (signal != 0) {
+            fmt::print(log_, "Stopped by signal {} at time {}\n", signal, sim_.time());
+            return 128 + signal;
         }
         if (stopAt != StopAt::endTime) {
             fmt::print(log_, "Stopped: stopAt {} in system/controlDict\n", stopAt == StopAt::writeNow ? "writeNow" : "noWriteNow");
@@ -91,16 +103,24 @@ template <int D> int TimeLoop<D>::run() {
     return 0;
 }
 
+template <int D> template <class F> void TimeLoop<D>::withSnapshot(double t, F&& f) {
+    if (!world_) return f(Snapshot<D>(t, sim_.particles(), sim_.kernel(), sim_.grid(), sim_.setup(), sim_.bodies()));
+    const Particles<D> all = sim_.decomposition()->gather(sim_.particles());
+    if (world_->root()) f(Snapshot<D>(t, all, sim_.kernel(), sim_.grid(), sim_.setup(), sim_.bodies()));
+}
+
 // Every function samples one snapshot of the solver's own state: the searches it needs are built once.
 template <int D> void TimeLoop<D>::sample() {
     if (case_.functions.empty()) return;
-    const Snapshot<D> snapshot(sim_.time(), sim_.particles(), sim_.kernel(), sim_.grid(), sim_.setup(), sim_.bodies());
-    for (auto& f : case_.functions) f->execute(snapshot);
+    withSnapshot(sim_.time(), [&](const Snapshot<D>& snapshot) {
+        for (auto& f : case_.functions) f->execute(snapshot);
+    });
 }
 
 template <int D> void TimeLoop<D>::sampleSubStep(double t) {
-    const Snapshot<D> snapshot(t, sim_.particles(), sim_.kernel(), sim_.grid(), sim_.setup(), sim_.bodies());
-    for (auto* f : subStepFunctions_) f->executeSubStep(snapshot);
+    withSnapshot(t, [&](const Snapshot<D>& snapshot) {
+        for (auto* f : subStepFunctions_) f->executeSubStep(snapshot);
+    });
 }
 
 template <int D> std::string TimeLoop<D>::write(const TimeState<D>& state) {
@@ -114,7 +134,12 @@ template <int D> std::string TimeLoop<D>::write(const TimeState<D>& state) {
     if (precision != asked)
         fmt::print(log_, "warning: writePrecision {} cannot tell time {} from the previous one; wrote it as {}\n",
                    asked, time, name);
-    writeTimeDirectory(caseDir_, name, state);
+    if (!world_) {
+        writeTimeDirectory(caseDir_, name, state);
+    } else {   // one dataset, as a serial run writes it: a restart may take any number of processes
+        TimeState<D> all{state.info, sim_.decomposition()->gather(state.particles), state.grid, state.bodies};
+        if (world_->root()) writeTimeDirectory(caseDir_, name, all);
+    }
     written_.push_back(name);
     writtenTime_ = time;
     const auto keep = static_cast<std::size_t>(runTime_.control().purgeWrite);
@@ -123,7 +148,7 @@ template <int D> std::string TimeLoop<D>::write(const TimeState<D>& state) {
         purged.push_back(written_.front());
         written_.pop_front();
     }
-    removeTimes(caseDir_, purged);   // rewrites the series, then removes what purgeWrite lets go
+    if (!world_ || world_->root()) removeTimes(caseDir_, purged);   // rewrites the series, then removes what purgeWrite lets go
     fmt::print(log_, "Writing time {} (step {})\n", name, state.info.step);
     return name;
 }
@@ -147,8 +172,7 @@ template <int D> void TimeLoop<D>::logProgress() {
     lastLog_ = now;
     const double wall = std::chrono::duration<double>(now - wallStart_).count();
     const double done = (sim_.time() - t0_) / (runTime_.control().endTime - t0_);
-    const double rate = static_cast<double>(sim_.particles().nFluid) *
-                        static_cast<double>(sim_.statistics().acousticSteps - acoustic0_) / wall;
+    const double rate = fluidParticles_ * static_cast<double>(sim_.statistics().acousticSteps - acoustic0_) / wall;
     fmt::print(log_, "Time = {:.6g}  dt = {:.3g}  {:5.1f}%  {:.3g} particle-steps/s  remaining {}\n", sim_.time(),
                sim_.lastAdvectionStep(), 100.0 * done, rate, duration(wall * (1.0 - done) / std::max(done, 1e-12)));
     log_.flush();
@@ -159,7 +183,7 @@ template <int D> void TimeLoop<D>::logEnd() const {
     const long steps = sim_.statistics().acousticSteps - acoustic0_;
     fmt::print(log_, "End: time {}, {} advection steps, {} acoustic steps, {} wall, {:.3g} particle-steps/s\n",
                sim_.time(), sim_.step(), steps, duration(wall),
-               static_cast<double>(sim_.particles().nFluid) * static_cast<double>(steps) / std::max(wall, 1e-9));
+               fluidParticles_ * static_cast<double>(steps) / std::max(wall, 1e-9));
     fmt::print(log_, "Closest particle pair of the run: {:.3f} dx (at the starts of the advection steps)\n",
                sim_.statistics().closestPair / sim_.setup().dx);
 }

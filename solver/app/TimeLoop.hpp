@@ -25,6 +25,10 @@ private:
     using Clock = std::chrono::steady_clock;
     void sample();                                 // the function objects, on one snapshot
     void sampleSubStep(double t);                  // those that follow the acoustic sub-steps
+    // Calls f(snapshot) with the whole state at time t: on the root, gathered, in a decomposed run.
+    template <class F> void withSnapshot(double t, F&& f);
+    // Whether the root says so, in a decomposed run: for decisions every process must take alike.
+    bool rootSays(bool yes) const { return world_ ? world_->broadcast(yes ? 1.0 : 0.0) != 0 : yes; }
     std::string write(const TimeState<D>& state);  // a time directory, named apart from the last; purgeWrite
     void writeCurrent();
     int stopOnFailedCheck(const std::string& failure);
@@ -43,6 +47,8 @@ private:
     double t0_;
     long acoustic0_;
     std::vector<FunctionObject<D>*> subStepFunctions_;
+    const Communicator* world_;         // the processes of a decomposed run; null in a serial one
+    double fluidParticles_;             // over all processes
 };
 
 } // namespace sluice

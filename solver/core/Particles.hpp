@@ -6,7 +6,8 @@
 // it are dense; a particle past it is a wall, or a fluid neighbour the solver does not advance (a ghost from
 // another process, a particle waiting at an inlet). Arrays are reordered together (by cell, for memory
 // locality, which also moves a particle whose kind changed into its range); `id` keeps each particle's identity
-// across reorderings, for output and restart.
+// across reorderings, for output and restart. In a decomposed run the last nGhost particles are ghosts: copies of
+// other processes' particles near this one's region, which the neighbour search finds and nothing advances.
 #include "core/Vector.hpp"
 
 #include <algorithm>
@@ -29,8 +30,10 @@ template <int D> struct Particles {
     std::vector<std::int32_t> material;   // fluid: its fluid; wall: its body
     std::vector<Kind> kind;
     std::size_t nFluid = 0;                // the advanced fluid, stored first
+    std::size_t nGhost = 0;                // the ghosts, stored last
 
     std::size_t size() const { return pos.size(); }
+    std::size_t nOwned() const { return size() - nGhost; }
     std::size_t nWall() const { return size() - nFluid; }
 
     void resize(std::size_t n) {
@@ -55,6 +58,9 @@ template <int D> struct Particles {
 
     // Applies `f(array)` to every per-particle array, so that reordering cannot forget one.
     template <class F> void forEachArray(F&& f) {
+        f(pos); f(vel); f(rho); f(p); f(mass); f(drho); f(acc); f(id); f(material); f(kind);
+    }
+    template <class F> void forEachArray(F&& f) const {
         f(pos); f(vel); f(rho); f(p); f(mass); f(drho); f(acc); f(id); f(material); f(kind);
     }
 };

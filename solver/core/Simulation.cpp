@@ -99,14 +99,16 @@ template Box<3> caseGrid<3>(const PhysicalProperties&, const Particles<3>&, doub
 
 template <int D>
 Simulation<D>::Simulation(const CaseSetup& setup, Particles<D> particles, const Box<D>& grid, double time, long step,
-                          std::vector<RigidBodyState> bodies) :
+                          std::vector<RigidBodyState> bodies, std::unique_ptr<Decomposition<D>> decomposition) :
     setup_(setup), particles_(std::move(particles)), grid_(grid),
     kernel_(caseKernel(setup, D)),
     eos_(setup.physics.equationsOfState()),
     // Frozen geometry is exact for the whole advection step; updated geometry needs a skin that the particles
     // cannot cross within a step (dual criteria: |v| dt_ad <= 0.25 h, checked after every sub-step).
     neighbours_(grid, kernel_.support() + (setup.schemes.geometry == GeometryMode::updated ? 0.5 * kernel_.h() : 0.0)),
-    effects_(buildEffects<D>(setup)), time_(time), step_(step), bodies_(std::move(bodies)) {
+    effects_(buildEffects<D>(setup)), time_(time), step_(step), bodies_(std::move(bodies)),
+    decomposition_(std::move(decomposition)) {
+    if (decomposition_) decomposition_->share(particles_);
     skin_ = neighbours_.cutoff() - kernel_.support();
     accPrior_.assign(particles_.nFluid, Vec<D>::Zero());
     for (int k = 0; k < D; ++k) gravity_[k] = setup.physics.gravity[k];
@@ -156,6 +158,15 @@ template <int D> template <class Update> void Simulation<D>::watch(const Update&
     stats_.densityWorst = w.densityWorst;
     stats_.escaped = w.escaped;
     stats_.firstEscaped = w.firstEscaped;
+    if (!decomposition_) return;
+    // Over the processes: the step sizes and the checks are the serial run's; the particles named stay this
+    // process's own (none where another process holds the worst).
+    const Communicator& world = decomposition_->communicator();
+    stats_.maxSpeed = world.max(w.maxSpeed);
+    stats_.finite = !world.any(!stats_.finite);
+    stats_.densityError = world.max(w.densityError);
+    if (w.densityError < stats_.densityError) stats_.densityWorst = StepStatistics::none;
+    stats_.escaped = static_cast<std::size_t>(world.sum(static_cast<std::int64_t>(w.escaped)));
 }
 
 template <int D> void Simulation<D>::updateFromDensity() {
@@ -170,6 +181,14 @@ template <int D> void Simulation<D>::updateFromDensity() {
 template <int D> void Simulation<D>::updateWallSpeed() {
     wallSpeed_ = 0;
     for (const auto& e : effects_) wallSpeed_ = std::max(wallSpeed_, e->maxWallSpeed());
+    wallSpeed_ = maxOverProcesses(wallSpeed_);
+}
+
+template <int D> void Simulation<D>::updateGhosts(unsigned fields) {
+    auto& P = particles_;
+    decomposition_->updateGhosts(P, fields);
+    if (fields & ghostDensities)
+        for (std::size_t g = P.nOwned(); g < P.size(); ++g) volume_[g] = P.mass[g] / P.rho[g];
 }
 
 template <int D> double Simulation<D>::advectionStepSize() const {
@@ -195,10 +214,10 @@ template <int D> void Simulation<D>::refreshNeighbours() {
             const double lo = grid_.lo[k], L = grid_.hi[k] - grid_.lo[k];
             forEach(P.nFluid, [&](std::size_t i) { P.pos[i][k] = lo + std::fmod(std::fmod(P.pos[i][k] - lo, L) + L, L); });
         }
-    if (step_ % setup_.schemes.sortEvery == 0) {
-        neighbours_.sortByCell(P);
-        updateFromDensity();
-    }
+    if (decomposition_) decomposition_->migrate(P);
+    if (step_ % setup_.schemes.sortEvery == 0) neighbours_.sortByCell(P);
+    if (decomposition_) decomposition_->addGhosts(P, neighbours_.cutoff());
+    if (decomposition_ || step_ % setup_.schemes.sortEvery == 0) updateFromDensity();
     buildNeighbourLists();
 }
 
@@ -262,11 +281,12 @@ template <int D> void Simulation<D>::freezeGeometry() {
         posAtBuild_ = particles_.pos;   // walls included: a moving body's particles may cross the skin too
         const auto& P = particles_;
         const auto& ns = neighbours_;
-        stats_.closestPair = std::min(stats_.closestPair, minOf(P.nFluid, [&](std::size_t i) {
+        const double closest = minOf(P.nFluid, [&](std::size_t i) {
             double r = std::numeric_limits<double>::infinity();
             ns.forEachNeighbour(i, P.pos, Row::all, [&](const Neighbour<D>& n) { r = std::min(r, n.d.norm()); });
             return r;
-        }));
+        });
+        stats_.closestPair = std::min(stats_.closestPair, -maxOverProcesses(-closest));
     }
     if (setup_.schemes.divergenceCorrection) computeDivergenceCorrection();
     if (setup_.hasWalls) wallNormals(particles_, neighbours_, kernel_, wallNormal_);
@@ -335,20 +355,26 @@ template <int D> void Simulation<D>::cachePairGeometry() {
         }
         return rMin;
     });
-    stats_.closestPair = std::min(stats_.closestPair, closest);
+    stats_.closestPair = std::min(stats_.closestPair, -maxOverProcesses(-closest));
 }
 
 template <int D> void Simulation<D>::advance(double tStop, const std::function<void(double)>& afterSubStep) {
     updateWallSpeed();
     const StepContext step{time_, std::min(advectionStepSize(), tStop - time_)};
     refreshNeighbours();
-    for (auto& e : effects_) e->filterDensity(*this, step);
+    // Each stage changes one field, which the next reads of the ghosts too.
+    auto stage = [&](auto act, unsigned changes) {
+        for (auto& e : effects_) ((*e).*act)(*this, step);
+        if (decomposition_) updateGhosts(changes);
+    };
+    stage(&Effect<D>::filterDensity, ghostDensities);
     // The position corrections move particles by a small fraction of dx after the lists are built; the pairs
     // they bring into the support enter at the support's edge, where W' = 0, and are picked up next step.
-    for (auto& e : effects_) e->shiftPositions(*this, step);
-    for (auto& e : effects_) e->collide(*this, step);
-    for (auto& e : effects_) e->applyWallStress(*this, step);
+    stage(&Effect<D>::shiftPositions, ghostPositions);
+    stage(&Effect<D>::collide, ghostVelocities);
+    stage(&Effect<D>::applyWallStress, ghostVelocities);
     freezeGeometry();
+    accPrior_.resize(particles_.nFluid);
     forEach(particles_.nFluid, [&](std::size_t i) { accPrior_[i].setZero(); });
     hydrostaticGravity_ = gravity_;
     for (auto& e : effects_) e->addBodyForce(*this, step);
@@ -397,6 +423,9 @@ void Simulation<D>::acousticStep(double dt, const Geometry& geometry, const Flui
         volume_[i] = P.mass[i] / P.rho[i];
         P.pos[i] += 0.5 * dt * P.vel[i];
     });
+    // The ghosts' pair geometry is frozen with the fluid's, or read from their positions.
+    const unsigned moving = setup_.schemes.geometry == GeometryMode::updated ? ghostPositions : 0u;
+    if (decomposition_) updateGhosts(ghostDensities | moving);
     auto passes = [&](const auto& scheme) {
         forEach(n, [&](std::size_t i) { P.acc[i] = momentum(in, scheme, geometry, i); });
         if (!bodies_.empty()) {
@@ -407,6 +436,7 @@ void Simulation<D>::acousticStep(double dt, const Geometry& geometry, const Flui
             P.vel[i] += dt * P.acc[i];
             P.pos[i] += 0.5 * dt * P.vel[i];
         });
+        if (decomposition_) updateGhosts(ghostVelocities | moving);
         forEach(n, [&](std::size_t i) { P.drho[i] = continuity(in, scheme, geometry, i); });
     };
     if (setup_.schemes.scheme == SchemeType::riemann)
@@ -423,7 +453,7 @@ void Simulation<D>::acousticStep(double dt, const Geometry& geometry, const Flui
 
     if (setup_.schemes.geometry == GeometryMode::updated) {
         const auto [moved, ok] = maxOf(P.size(), [&](std::size_t i) { return (P.pos[i] - posAtBuild_[i]).norm(); });
-        if (ok && moved > 0.5 * skin_) {
+        if (ok && maxOverProcesses(moved) > 0.5 * skin_) {
             buildNeighbourLists();
             posAtBuild_ = P.pos;
         }

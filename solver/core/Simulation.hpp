@@ -10,6 +10,7 @@
 #include "interaction/PairPasses.hpp"
 #include "kernels/Kernel.hpp"
 #include "neighbours/NeighbourSearch.hpp"
+#include "parallel/Decomposition.hpp"
 
 #include <functional>
 #include <limits>
@@ -47,8 +48,9 @@ template <int D> Box<D> caseGrid(const PhysicalProperties& physics, const Partic
 
 template <int D> class Simulation {
 public:
+    // With a decomposition, `particles` are the whole case on every process, which keeps its share of them.
     Simulation(const CaseSetup& setup, Particles<D> particles, const Box<D>& grid, double time, long step,
-               std::vector<RigidBodyState> bodies = {});
+               std::vector<RigidBodyState> bodies = {}, std::unique_ptr<Decomposition<D>> decomposition = nullptr);
 
     // One advection step, ending no later than `tStop`. `afterSubStep(t)`, when given, runs after every acoustic
     // sub-step with the time it reached: function objects that record a signal faster than the advection steps.
@@ -67,6 +69,8 @@ public:
     // is first built and moves it; a written time keeps them.
     const std::vector<RigidBodyState>& bodies() const { return bodies_; }
     std::size_t memoryBytes() const;
+    // The processes of a decomposed run; null in a serial run.
+    const Decomposition<D>* decomposition() const { return decomposition_.get(); }
 
     // What effects and passes use.
     Particles<D>& mutableParticles() { return particles_; }
@@ -112,6 +116,9 @@ private:
     template <class Fluids, class Scheme, class Geometry>
     void takeBodyLoads(const PairInputs<D, Fluids>& in, const Scheme& scheme, const Geometry& geometry);
     void computeDivergenceCorrection();
+    // A decomposed run's ghosts take `fields` from their owners (then their volumes follow their densities).
+    void updateGhosts(unsigned fields);
+    double maxOverProcesses(double value) const { return decomposition_ ? decomposition_->communicator().max(value) : value; }
 
     CaseSetup setup_;
     Particles<D> particles_;
@@ -140,6 +147,7 @@ private:
     std::vector<std::uint32_t> nearBodies_;    // the fluid particles with a floating body's particle in support
     std::vector<BodyLoad> bodyLoads_;
     StepStatistics stats_;
+    std::unique_ptr<Decomposition<D>> decomposition_;
 };
 
 } // namespace sluice

@@ -39,8 +39,11 @@ template <int D> std::int64_t NeighbourSearch<D>::cellOf(const Vec<D>& x) const 
     return index;
 }
 
-// Counting sort of particle indices by cell: order_ lists particles cell by cell, in index order within a cell.
-template <int D> void NeighbourSearch<D>::binParticles(const std::vector<Vec<D>>& pos) {
+// Counting sort of particle indices by cell: order_ lists particles cell by cell, by id within a cell. A row then
+// lists its neighbours in an order that the particles decide, not their storage: the sums of a particle come out
+// the same whatever the storage order, the reordering steps or the share of the particles a process holds.
+template <int D>
+void NeighbourSearch<D>::binParticles(const std::vector<Vec<D>>& pos, const std::vector<std::int64_t>& id) {
     const std::size_t n = pos.size();
     cellOfParticle_.resize(n);
     order_.resize(n);
@@ -53,6 +56,16 @@ template <int D> void NeighbourSearch<D>::binParticles(const std::vector<Vec<D>>
     std::vector<std::uint32_t>& cursor = permutation_;   // reused scratch
     cursor.assign(cellStart_.begin(), cellStart_.end() - 1);
     for (std::size_t i = 0; i < n; ++i) order_[cursor[cellOfParticle_[i]]++] = static_cast<std::uint32_t>(i);
+    // Insertion sort: a cell holds a few particles, and since sortByCell orders them by id, they are nearly in order.
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, cellStart_.size() - 1, 4096), [&](const auto& r) {
+        for (std::size_t c = r.begin(); c != r.end(); ++c)
+            for (std::uint32_t m = cellStart_[c] + 1; m < cellStart_[c + 1]; ++m) {
+                const std::uint32_t j = order_[m];
+                std::uint32_t q = m;
+                for (; q > cellStart_[c] && id[order_[q - 1]] > id[j]; --q) order_[q] = order_[q - 1];
+                order_[q] = j;
+            }
+    });
 }
 
 // Cells are half a cutoff wide, so the stencil is [-2, 2] cells per axis (about 30 % fewer candidates than
@@ -103,8 +116,9 @@ void NeighbourSearch<D>::forEachStencilRange(const Vec<D>& x, Scan&& scan) const
 // from the previous build with some headroom. A block that outgrows its slot is counted to the end; the slots are
 // then laid out again from the exact counts and the pass repeated (after a reordering, or a strong compression).
 template <int D>
-void NeighbourSearch<D>::build(const std::vector<Vec<D>>& pos, const std::vector<Kind>& kind, std::size_t rows) {
-    binParticles(pos);
+void NeighbourSearch<D>::build(const std::vector<Vec<D>>& pos, const std::vector<Kind>& kind,
+                               const std::vector<std::int64_t>& id, std::size_t rows) {
+    binParticles(pos, id);
     const std::size_t blocks = (rows + blockSize - 1) / blockSize;
     rowStart_.resize(rows);
     fluidCount_.resize(rows);
@@ -185,7 +199,7 @@ void NeighbourSearch<D>::build(const std::vector<Vec<D>>& pos, const std::vector
 }
 
 template <int D> void NeighbourSearch<D>::sortByCell(Particles<D>& particles) {
-    binParticles(particles.pos);
+    binParticles(particles.pos, particles.id);
     // Stable partition of the cell order into fluid first, then walls, by kind.
     const std::size_t n = particles.size();
     const auto& kind = particles.kind;

@@ -3,7 +3,8 @@
 // [rowBegin(i), rowEnd(i)) of the list; its fluid neighbours come first, [rowBegin(i), wallBegin(i)), then its
 // wall neighbours, [wallBegin(i), rowEnd(i)). A neighbour's kind decides its part, not its index: a fluid
 // particle stored past nFluid (a ghost, an inlet's) is a fluid neighbour. Rows need not be contiguous: the list
-// keeps headroom between blocks of rows. Periodic axes use the minimum image. `sortByCell` reorders all particle
+// keeps headroom between blocks of rows. A row lists its neighbours cell by cell and by id within a cell, so that
+// it is the same whatever the storage order. Periodic axes use the minimum image. `sortByCell` reorders all particle
 // arrays so that particles of one cell are neighbours in memory, which keeps the pair loops in cache.
 #include "core/Particles.hpp"
 
@@ -53,10 +54,12 @@ template <int D> class NeighbourSearch {
 public:
     NeighbourSearch(const Box<D>& box, double cutoff);
 
-    // Builds the rows of particles [0, rows) from the positions and kinds given.
-    void build(const std::vector<Vec<D>>& pos, const std::vector<Kind>& kind, std::size_t rows);
-    void build(const Particles<D>& P) { build(P.pos, P.kind, P.nFluid); }
-    // Reorders the particles by cell, fluid first (by kind), and counts the fluid into nFluid; invalidates the lists.
+    // Builds the rows of particles [0, rows) from the positions, kinds and ids given.
+    void build(const std::vector<Vec<D>>& pos, const std::vector<Kind>& kind, const std::vector<std::int64_t>& id,
+               std::size_t rows);
+    void build(const Particles<D>& P) { build(P.pos, P.kind, P.id, P.nFluid); }
+    // Reorders the particles by cell, fluid first (by kind), by id within a cell, and counts the fluid into
+    // nFluid; invalidates the lists.
     void sortByCell(Particles<D>& particles);
 
     std::size_t rowBegin(std::size_t i) const { return rowStart_[i]; }
@@ -82,7 +85,7 @@ public:
 
 private:
     std::int64_t cellOf(const Vec<D>& x) const;
-    void binParticles(const std::vector<Vec<D>>& pos);
+    void binParticles(const std::vector<Vec<D>>& pos, const std::vector<std::int64_t>& id);
     // Calls scan(first, last) for each range [first, last) of order_ that the cell stencil around x covers.
     template <class Scan> void forEachStencilRange(const Vec<D>& x, Scan&& scan) const;
 

@@ -64,12 +64,16 @@ bool RunTime::finished(double time) const {
     return time >= control_.endTime - timeTolerance * std::abs(control_.endTime);
 }
 
-std::string RunTime::reread(double time) {
-    if (!control_.runTimeModifiable) return {};
+bool RunTime::controlChanged() {
+    if (!control_.runTimeModifiable) return false;
     std::error_code ec;
     const auto stamp = fs::last_write_time(caseDir_ / "system/controlDict", ec);
-    if (ec || stamp == controlStamp_) return {};
+    if (ec || stamp == controlStamp_) return false;
     controlStamp_ = stamp;
+    return true;
+}
+
+std::string RunTime::reread(double time) {
     try {
         control_ = ControlDict::read(caseDir_);
     } catch (const CaseError& e) {

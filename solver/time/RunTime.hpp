@@ -17,8 +17,10 @@ public:
     // After an advection step: is this a write time?
     bool writeTime(double time, long step);
     bool finished(double time) const;
-    // Re-reads controlDict if it changed on disk and runTimeModifiable is on; returns a message for the log
-    // (empty when nothing changed). A controlDict made invalid while running is reported and ignored.
+    // Whether controlDict changed on disk since it was last read, with runTimeModifiable on.
+    bool controlChanged();
+    // Re-reads controlDict; returns a message for the log. A controlDict made invalid while running is reported
+    // and ignored.
     std::string reread(double time);
     const ControlDict& control() const { return control_; }
 

@@ -2,13 +2,16 @@
 // neighbours, then exactly its wall neighbours, within the cutoff under the minimum image, in 2-D and 3-D, with
 // and without periodic axes, and with particles outside the box (clamped into the border cells). A neighbour is a
 // wall by its kind, not its index: past the advanced fluid, walls and fluid (ghosts) are mixed. Reordering by
-// cell must be a permutation that moves every array together and puts the fluid, by kind, first.
+// cell must be a permutation that moves every array together and puts the fluid, by kind, first. A row's order
+// is the particles' own (cell by cell, by id within a cell), not their storage's: a sum over a row is then the
+// same whatever the storage order, which a decomposed run, whose processes store their shares apart, relies on.
 #include "neighbours/NeighbourSearch.hpp"
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <map>
+#include <numeric>
 #include <random>
 #include <tuple>
 #include <vector>
@@ -47,6 +50,13 @@ template <int D> std::vector<Vec<D>> randomPositions(const Layout<D>& L, unsigne
 
 // The advanced fluid first; past it one particle in five is fluid that the solver does not advance (a ghost),
 // stored among the walls.
+// Ids in storage order: 0, 1, 2, ...
+std::vector<std::int64_t> ids(std::size_t n) {
+    std::vector<std::int64_t> id(n);
+    std::iota(id.begin(), id.end(), 0);
+    return id;
+}
+
 template <int D> std::vector<Kind> randomKinds(const Layout<D>& L, unsigned seed) {
     std::mt19937 rng(seed + 50);
     std::uniform_real_distribution<double> u(0.0, 1.0);
@@ -104,7 +114,7 @@ template <int D> void checkLayout(const Layout<D>& L, unsigned seed) {
     const auto pos = randomPositions(L, seed);
     const auto kind = randomKinds(L, seed);
     NeighbourSearch<D> search(L.box, L.cutoff);
-    search.build(pos, kind, L.nFluid);
+    search.build(pos, kind, ids(pos.size()), L.nFluid);
     expectMatchesBruteForce(search, pos, kind, L.nFluid);
 }
 
@@ -208,7 +218,7 @@ TEST(NeighbourSearch, FindsParticlesSlightlyOutsideAPeriodicAxis) {
             pos[i][k] = u(rng) < 0.5 ? L.box.lo[k] - 0.25 * L.cutoff * u(rng) : L.box.hi[k] + 0.25 * L.cutoff * u(rng);
         const auto kind = randomKinds(L, 19u);
         NeighbourSearch<2> search(L.box, L.cutoff);
-        search.build(pos, kind, L.nFluid);
+        search.build(pos, kind, ids(pos.size()), L.nFluid);
         expectMatchesBruteForce(search, pos, kind, L.nFluid);
     }
 }
@@ -329,11 +339,49 @@ TEST(NeighbourSearch, RebuildAfterMovingParticles) {
     Layout<2> L = layout2({true, false});
     NeighbourSearch<2> search(L.box, L.cutoff);
     const auto first = randomPositions(L, 31u);
-    search.build(first, randomKinds(L, 31u), L.nFluid);
+    search.build(first, randomKinds(L, 31u), ids(first.size()), L.nFluid);
     auto second = randomPositions(L, 32u);
     auto kind = randomKinds(L, 32u);
     second.resize(first.size() - 50);   // fewer walls this time
     kind.resize(second.size());
-    search.build(second, kind, L.nFluid);
+    search.build(second, kind, ids(second.size()), L.nFluid);
     expectMatchesBruteForce(search, second, kind, L.nFluid);
+}
+
+// Each row, as the ids of its neighbours in the order listed.
+template <int D> std::map<std::int64_t, std::vector<std::int64_t>> rowsById(const NeighbourSearch<D>& search,
+                                                                            const std::vector<Vec<D>>& pos,
+                                                                            const std::vector<std::int64_t>& id,
+                                                                            std::size_t rows) {
+    std::map<std::int64_t, std::vector<std::int64_t>> out;
+    for (std::size_t i = 0; i < rows; ++i)
+        search.forEachNeighbour(i, pos, Row::all, [&](const Neighbour<D>& n) { out[id[i]].push_back(id[n.j]); });
+    return out;
+}
+
+template <int D> void checkRowsIgnoreStorageOrder(const Layout<D>& L, unsigned seed) {
+    const auto pos = randomPositions(L, seed);
+    const auto kind = randomKinds(L, seed);
+    const auto id = ids(pos.size());
+    NeighbourSearch<D> search(L.box, L.cutoff);
+    search.build(pos, kind, id, L.nFluid);
+    const auto before = rowsById(search, pos, id, L.nFluid);
+    // The same particles stored in another order: the advanced fluid shuffled among itself, the rest likewise.
+    std::vector<std::size_t> perm(pos.size());
+    std::iota(perm.begin(), perm.end(), 0);
+    std::mt19937 rng(seed + 7);
+    std::shuffle(perm.begin(), perm.begin() + static_cast<long>(L.nFluid), rng);
+    std::shuffle(perm.begin() + static_cast<long>(L.nFluid), perm.end(), rng);
+    std::vector<Vec<D>> pos2(pos.size());
+    std::vector<Kind> kind2(pos.size());
+    std::vector<std::int64_t> id2(pos.size());
+    for (std::size_t m = 0; m < perm.size(); ++m) pos2[m] = pos[perm[m]], kind2[m] = kind[perm[m]], id2[m] = id[perm[m]];
+    search.build(pos2, kind2, id2, L.nFluid);
+    EXPECT_EQ(rowsById(search, pos2, id2, L.nFluid), before);
+}
+
+TEST(NeighbourSearch, RowsAreTheSameWhateverTheStorageOrder) {
+    checkRowsIgnoreStorageOrder(layout2({false, false}), 41u);
+    checkRowsIgnoreStorageOrder(layout2({true, false}), 42u);
+    checkRowsIgnoreStorageOrder(layout3({false, true, false}), 43u);
 }

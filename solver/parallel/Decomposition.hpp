@@ -1,0 +1,43 @@
+#pragma once
+// Domain decomposition over processes: each owns the particles in its region of space and stores past them the
+// ghosts (Particles::nGhost), copies of the other processes' particles within reach of its region. A fluid
+// particle's row then holds the same neighbours as in a serial run, in the same order (by id within a cell), so
+// that its sums, and the run, are the serial run's to the bit. Simulation calls it at the points of the step where
+// particles move between processes and where a pass reads fields that the owners have changed.
+#include "core/Particles.hpp"
+#include "neighbours/NeighbourSearch.hpp"
+#include "parallel/Communicator.hpp"
+
+#include <memory>
+
+namespace sluice {
+
+// The fields of the ghosts that a pass reads: positions, velocities, density with pressure.
+enum GhostFields : unsigned { ghostPositions = 1, ghostVelocities = 2, ghostDensities = 4, ghostState = 7 };
+
+template <int D> class Decomposition {
+public:
+    virtual ~Decomposition() = default;
+    virtual const Communicator& communicator() const = 0;
+    // From particles that every process holds alike (a case's start time): keeps this process's share.
+    virtual void share(Particles<D>& particles) = 0;
+    // Removes the ghosts; sends the particles that left this process's region to their owners and takes those that
+    // entered it. First repartitions when the fluid is out of balance by more than the tolerance.
+    virtual void migrate(Particles<D>& particles) = 0;
+    // Appends the ghosts: the particles of other processes within `reach` of this process's region.
+    virtual void addGhosts(Particles<D>& particles, double reach) = 0;
+    // Refreshes `fields` (GhostFields) of the ghosts from their owners.
+    virtual void updateGhosts(Particles<D>& particles, unsigned fields) = 0;
+    // Every process's own particles, fluid first, on the root; nothing elsewhere.
+    virtual Particles<D> gather(const Particles<D>& particles) const = 0;
+    // How many times the partition was computed, and the fluid imbalance after the last migration
+    // (max over processes of the fluid count / mean - 1).
+    virtual long partitions() const = 0;
+    virtual double imbalance() const = 0;
+};
+
+// Recursive coordinate bisection by Zoltan, repartitioned when the imbalance passes `tolerance`. In builds with MPI.
+template <int D>
+std::unique_ptr<Decomposition<D>> makeDecomposition(const Communicator& world, const Box<D>& grid, double tolerance);
+
+} // namespace sluice

@@ -1,0 +1,87 @@
+#include "parallel/MpiSession.hpp"
+
+#include <mpi.h>
+
+#include <cstdlib>
+#include <stdexcept>
+#include <vector>
+
+namespace sluice {
+
+namespace {
+
+class MpiCommunicator final : public Communicator {
+public:
+    int rank() const override { return rank_; }
+    int size() const override { return size_; }
+    double max(double v) const override { return reduce(v, MPI_MAX); }
+    double min(double v) const override { return reduce(v, MPI_MIN); }
+    double sum(double v) const override { return reduce(v, MPI_SUM); }
+    std::int64_t sum(std::int64_t v) const override {
+        std::int64_t out = 0;
+        MPI_Allreduce(&v, &out, 1, MPI_INT64_T, MPI_SUM, MPI_COMM_WORLD);
+        return out;
+    }
+    bool any(bool v) const override {
+        int in = v, out = 0;
+        MPI_Allreduce(&in, &out, 1, MPI_INT, MPI_LOR, MPI_COMM_WORLD);
+        return out != 0;
+    }
+    double broadcast(double v) const override {
+        MPI_Bcast(&v, 1, MPI_DOUBLE, 0, MPI_COMM_WORLD);
+        return v;
+    }
+    std::string firstMessage(const std::string& message) const override {
+        // The lowest process with a message sends it to the root.
+        const int mine = message.empty() ? size_ : rank_;
+        int first = 0;
+        MPI_Allreduce(&mine, &first, 1, MPI_INT, MPI_MIN, MPI_COMM_WORLD);
+        if (first == size_) return {};
+        if (first == 0) return rank_ == 0 ? message : std::string{};
+        if (rank_ == first) {
+            MPI_Send(message.data(), static_cast<int>(message.size()), MPI_CHAR, 0, 0, MPI_COMM_WORLD);
+            return {};
+        }
+        if (rank_ != 0) return {};
+        MPI_Status status;
+        MPI_Probe(first, 0, MPI_COMM_WORLD, &status);
+        int count = 0;
+        MPI_Get_count(&status, MPI_CHAR, &count);
+        std::string out(static_cast<std::size_t>(count), '\0');
+        MPI_Recv(out.data(), count, MPI_CHAR, first, 0, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+        return out;
+    }
+    [[noreturn]] void abort(int status) const override {
+        MPI_Abort(MPI_COMM_WORLD, status);
+        std::abort();
+    }
+
+    MpiCommunicator() {
+        MPI_Comm_rank(MPI_COMM_WORLD, &rank_);
+        MPI_Comm_size(MPI_COMM_WORLD, &size_);
+    }
+
+private:
+    double reduce(double v, MPI_Op op) const {
+        double out = 0;
+        MPI_Allreduce(&v, &out, 1, MPI_DOUBLE, op, MPI_COMM_WORLD);
+        return out;
+    }
+    int rank_ = 0, size_ = 1;
+};
+
+} // namespace
+
+MpiSession::MpiSession(int& argc, char**& argv) {
+    int provided = 0;
+    MPI_Init_thread(&argc, &argv, MPI_THREAD_FUNNELED, &provided);
+    if (provided < MPI_THREAD_FUNNELED) throw std::runtime_error("MPI does not support threads (MPI_THREAD_FUNNELED)");
+    world_ = std::make_unique<MpiCommunicator>();
+}
+
+MpiSession::~MpiSession() {
+    world_.reset();
+    MPI_Finalize();
+}
+
+} // namespace sluice

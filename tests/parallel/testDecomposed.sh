@@ -1,0 +1,74 @@
+#!/usr/bin/env bash
+# Decomposed runs against the serial run: each tutorial, shortened, on 1, 2 and 3 processes (oversubscribed where
+# the machine has fewer cores) must write the serial run's state to the bit, since every fluid particle sums over
+# the same neighbours in the same order whichever process holds it. Then a process is killed mid-run: the job
+# must stop with the last written time whole, and a restart from it on another number of processes must end as
+# the run that was never killed.
+#   testDecomposed.sh BIN SOURCE [TUTORIAL ...]     (BIN: sluice, sluiceParticles, compareTimes)
+set -euo pipefail
+bin=$1 src=$2
+shift 2
+export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+fail() { echo "FAILED: $*"; exit 1; }
+
+# The end time of each shortened tutorial: some tens of advection steps, written twice.
+declare -A endTime=(
+  [damBreak2D]=0.03 [damBreak3D]=0.03 [damBreakObstacle3D]=0.02 [hydrostaticTank2D]=0.2 [rotatingPaddle3D]=0.01
+  [sloshingTank2D]=0.03 [sloshingTankFrame2D]=0.03 [taylorGreen2D]=0.05 [waveFlume2D]=0.04)
+tutorials=("$@")
+[ ${#tutorials[@]} -gt 0 ] || tutorials=(damBreak2D damBreak3D damBreakObstacle3D hydrostaticTank2D rotatingPaddle3D
+                                         sloshingTank2D sloshingTankFrame2D taylorGreen2D waveFlume2D)
+
+# prepare TUTORIAL DIR END [INTERVAL]: the tutorial with its particles, ending at END, writing every INTERVAL
+# (default END/2).
+prepare() {
+  mkdir -p "$(dirname "$2")"
+  cp -r "$src/tutorials/$1" "$2"
+  (cd "$2" && "$bin/sluiceParticles" > log.sluiceParticles)
+  sed -i -e "s/^endTime:.*/endTime: $3/" -e "s/^writeInterval:.*/writeInterval: ${4:-$(awk "BEGIN { print $3 / 2 }")}/" \
+         -e "s/^writeControl:.*/writeControl: adjustableRunTime/" -e "s/^purgeWrite:.*/purgeWrite: 0/" "$2/system/controlDict"
+}
+latest() { "$bin/sluiceListTimes" -case "$1" | tail -1; }
+dimension() { grep -q "^dimension: *3" "$1/constant/physicalProperties" && echo 3 || echo 2; }
+decomposed() { local n=$1 dir=$2; shift 2; mpirun -np "$n" "$bin/sluice" -parallel -threads 1 -case "$dir" "$@" > "$dir/log.np$n" 2>&1; }
+
+for t in "${tutorials[@]}"; do
+  dir=$work/$t
+  prepare "$t" "$dir/serial" "${endTime[$t]}"
+  for n in 1 2 3; do cp -r "$dir/serial" "$dir/np$n"; done
+  "$bin/sluice" -case "$dir/serial" -threads 2 > "$dir/serial/log.sluice" 2>&1 || fail "$t: the serial run: $(tail -1 "$dir/serial/log.sluice")"
+  time=$(latest "$dir/serial")
+  for n in 1 2 3; do
+    decomposed "$n" "$dir/np$n" || fail "$t on $n processes: $(tail -3 "$dir/np$n/log.np$n")"
+    echo "$t, $n process(es), time $time:"
+    "$bin/compareTimes" -dimension "$(dimension "$dir/serial")" -a "$dir/serial/$time" -b "$dir/np$n/$time" ||
+      fail "$t on $n processes differs from the serial run"
+  done
+done
+
+# A floating body is refused, once, before any work.
+prepare floatingBox2D "$work/floating" 0.01
+if decomposed 2 "$work/floating"; then fail "floatingBox2D ran decomposed"; fi
+[ "$(grep -c 'floating bodies do not run decomposed' "$work/floating/log.np2")" = 1 ] ||
+  fail "floatingBox2D: expected one error line, got: $(cat "$work/floating/log.np2")"
+echo "floatingBox2D: refused ($(grep -m1 error "$work/floating/log.np2"))"
+
+# Killed: one of two processes, once a time after the start is written. The job must stop; its last time must be
+# whole (the straight run's state to the bit), and three processes restarting from it must end as the straight run.
+k=$work/killed
+prepare damBreak2D "$k/straight" 0.06 0.01
+cp -r "$k/straight" "$k/run"
+"$bin/sluice" -case "$k/straight" -threads 2 > "$k/straight/log.sluice" 2>&1 || fail "the straight run"
+decomposed 2 "$k/run" & job=$!
+until [ "$(latest "$k/run")" != 0 ] || ! kill -0 $job 2> /dev/null; do sleep 0.1; done
+victim=$(pgrep -f -- "^$bin/sluice -parallel .*-case $k/run" | tail -1)
+kill -9 "$victim" || fail "no process to kill: the run ended first"
+if wait $job; then fail "the job went on after one of its processes was killed"; fi
+time=$(latest "$k/run")
+echo "killed process $victim; the last time on disk is $time:"
+"$bin/compareTimes" -a "$k/straight/$time" -b "$k/run/$time" || fail "the last time on disk is not the straight run's"
+decomposed 3 "$k/run" || fail "the restart on 3 processes: $(tail -3 "$k/run/log.np3")"
+echo "restarted from $time on 3 processes, to 0.06:"
+"$bin/compareTimes" -a "$k/straight/0.06" -b "$k/run/0.06" || fail "the restart did not end as the straight run"
