@@ -10,7 +10,6 @@ namespace sluice {
 struct RunOptions {
     int threads = 0;                        // 0: all cores, per process
     const Communicator* world = nullptr;    // -parallel: the processes the domain is decomposed over
-    double imbalanceTolerance = 0.05;       // repartition when a process holds this much more fluid than the mean
 };
 
 // Returns the exit status: 0 on success. Case errors are thrown as CaseError before any work starts; in a

@@ -186,6 +186,21 @@ template <int D> void TimeLoop<D>::logEnd() const {
                fluidParticles_ * static_cast<double>(steps) / std::max(wall, 1e-9));
     fmt::print(log_, "Closest particle pair of the run: {:.3f} dx (at the starts of the advection steps)\n",
                sim_.statistics().closestPair / sim_.setup().dx);
+    if (const Decomposition<D>* d = sim_.decomposition()) {
+        // Each process's traffic, as a mean over the processes.
+        const Communicator& world = d->communicator();
+        const Traffic t = d->traffic();
+        auto mean = [&](double x) { return world.sum(x) / world.size(); };
+        const double builds = std::max<double>(1.0, static_cast<double>(t.ghostBuilds));
+        fmt::print(log_, "Decomposition: {} processes, partitioned {} time(s); load imbalance last measured {:.2f} %\n",
+                   world.size(), d->partitions(), 100 * d->imbalance());
+        fmt::print(log_, "Halo: per process and advection step (means over the processes) {:.0f} ghosts, {:.3g} MB "
+                         "sent in {:.3g} messages of {:.3g} exchanges, {:.3g} MB migrated; of the {:.3g} s wall, "
+                         "{:.3g} s in ghost exchanges, {:.3g} s finding the ghosts, {:.3g} s migrating\n",
+                   mean(t.ghosts) / builds, mean(t.bytes) / builds / 1e6, mean(static_cast<double>(t.messages)) / builds,
+                   static_cast<double>(t.exchanges) / builds, mean(t.migratedBytes) / builds / 1e6, wall,
+                   mean(t.seconds), mean(t.ghostSeconds), mean(t.migrationSeconds));
+    }
 }
 
 template class TimeLoop<2>;

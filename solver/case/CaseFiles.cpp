@@ -226,6 +226,26 @@ SphSchemes SphSchemes::parse(const Dict& d) {
     return s;
 }
 
+DecomposeParDict DecomposeParDict::read(const fs::path& caseDir, int processes) {
+    const fs::path file = caseDir / "system/decomposeParDict";
+    if (!fs::exists(file)) return {};
+    return parse(Dict::read(file, "system/decomposeParDict"), processes);
+}
+
+DecomposeParDict DecomposeParDict::parse(const Dict& d, int processes) {
+    d.allowOnly({"numberOfSubdomains", "method", "imbalanceTolerance"});
+    DecomposeParDict c;
+    (void)d.choiceOr("method", {"rcb"}, "rcb");
+    if (d.has("numberOfSubdomains")) {
+        c.numberOfSubdomains = d.get<int>("numberOfSubdomains");
+        if (*c.numberOfSubdomains != processes)
+            d.fail("numberOfSubdomains", fmt::format("the case is decomposed into {}, but the run has {} process(es) "
+                                                     "(mpirun -np {})", *c.numberOfSubdomains, processes, processes));
+    }
+    c.imbalanceTolerance = d.positiveOr("imbalanceTolerance", c.imbalanceTolerance);
+    return c;
+}
+
 ControlDict ControlDict::read(const fs::path& caseDir) {
     return parse(Dict::read(caseDir / "system/controlDict", "system/controlDict"));
 }

@@ -122,4 +122,14 @@ struct ControlDict {
     static ControlDict parse(const Dict& d);   // the same checks on a dictionary already read
 };
 
+// system/decomposeParDict, which a run with -parallel reads where the case has one (OpenFOAM's file; its
+// defaults otherwise). `method` is rcb, recursive coordinate bisection, the one offered.
+struct DecomposeParDict {
+    std::optional<int> numberOfSubdomains;   // where given, the number of processes the run must have
+    double imbalanceTolerance = 0.05;        // repartition when a process holds this much more fluid than the mean
+
+    static DecomposeParDict read(const std::filesystem::path& caseDir, int processes);
+    static DecomposeParDict parse(const Dict& d, int processes);
+};
+
 } // namespace sluice

@@ -162,11 +162,13 @@ template <int D> template <class Update> void Simulation<D>::watch(const Update&
     // Over the processes: the step sizes and the checks are the serial run's; the particles named stay this
     // process's own (none where another process holds the worst).
     const Communicator& world = decomposition_->communicator();
-    stats_.maxSpeed = world.max(w.maxSpeed);
-    stats_.finite = !world.any(!stats_.finite);
-    stats_.densityError = world.max(w.densityError);
+    double most[] = {w.maxSpeed, w.densityError, stats_.finite ? 0.0 : 1.0, static_cast<double>(w.escaped)};
+    world.max(most, 4);   // one message a sub-step; the count of escaped particles only when some escaped
+    stats_.maxSpeed = most[0];
+    stats_.densityError = most[1];
     if (w.densityError < stats_.densityError) stats_.densityWorst = StepStatistics::none;
-    stats_.escaped = static_cast<std::size_t>(world.sum(static_cast<std::int64_t>(w.escaped)));
+    stats_.finite = most[2] == 0;
+    if (most[3] > 0) stats_.escaped = static_cast<std::size_t>(world.sum(static_cast<std::int64_t>(w.escaped)));
 }
 
 template <int D> void Simulation<D>::updateFromDensity() {
@@ -214,7 +216,15 @@ template <int D> void Simulation<D>::refreshNeighbours() {
             const double lo = grid_.lo[k], L = grid_.hi[k] - grid_.lo[k];
             forEach(P.nFluid, [&](std::size_t i) { P.pos[i][k] = lo + std::fmod(std::fmod(P.pos[i][k] - lo, L) + L, L); });
         }
-    if (decomposition_) decomposition_->migrate(P);
+    if (decomposition_) {
+        // A fluid particle's load: the pairs of its row, which the passes walk, and its own update.
+        std::vector<float> load;
+        if (neighbours_.rows() == P.nFluid) {
+            load.resize(P.nFluid);
+            forEach(P.nFluid, [&](std::size_t i) { load[i] = static_cast<float>(neighbours_.rowEnd(i) - neighbours_.rowBegin(i) + 1); });
+        }
+        decomposition_->migrate(P, load);
+    }
     if (step_ % setup_.schemes.sortEvery == 0) neighbours_.sortByCell(P);
     if (decomposition_) decomposition_->addGhosts(P, neighbours_.cutoff());
     if (decomposition_ || step_ % setup_.schemes.sortEvery == 0) updateFromDensity();

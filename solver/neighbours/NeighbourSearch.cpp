@@ -124,8 +124,13 @@ void NeighbourSearch<D>::build(const std::vector<Vec<D>>& pos, const std::vector
     fluidCount_.resize(rows);
     wallCount_.resize(rows);
     if (slotStart_.size() != blocks + 1) {
-        slotStart_.assign(blocks + 1, 0);   // empty slots: the first pass only counts
-        list_.clear();
+        // The first build counts (its slots are empty); where the fluid count changed since (particles that moved
+        // to or from another process), the blocks that stay keep their slots and a new one gets the mean's.
+        const std::size_t kept = std::min(blocks, slotStart_.empty() ? 0 : slotStart_.size() - 1);
+        const std::size_t mean = kept > 0 ? slotStart_[kept] / kept : 0;
+        slotStart_.resize(blocks + 1);
+        for (std::size_t b = kept; b < blocks; ++b) slotStart_[b + 1] = slotStart_[b] + mean;
+        list_.resize(slotStart_[blocks]);
     }
     const double cut2 = cutoff_ * cutoff_;
     const bool periodic = box_.anyPeriodic();

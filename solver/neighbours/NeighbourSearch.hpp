@@ -62,6 +62,7 @@ public:
     // nFluid; invalidates the lists.
     void sortByCell(Particles<D>& particles);
 
+    std::size_t rows() const { return rowStart_.size(); }   // of the last build
     std::size_t rowBegin(std::size_t i) const { return rowStart_[i]; }
     std::size_t wallBegin(std::size_t i) const { return rowStart_[i] + fluidCount_[i]; }
     std::size_t rowEnd(std::size_t i) const { return rowStart_[i] + fluidCount_[i] + wallCount_[i]; }

@@ -14,6 +14,8 @@ public:
     virtual int size() const = 0;
     bool root() const { return rank() == 0; }
     virtual double max(double value) const = 0;
+    // The maximum of each of `n` values, in place: several reductions in one message.
+    virtual void max(double* values, int n) const = 0;
     virtual double min(double value) const = 0;
     virtual std::int64_t sum(std::int64_t value) const = 0;
     virtual double sum(double value) const = 0;

@@ -15,6 +15,19 @@ namespace sluice {
 // The fields of the ghosts that a pass reads: positions, velocities, density with pressure.
 enum GhostFields : unsigned { ghostPositions = 1, ghostVelocities = 2, ghostDensities = 4, ghostState = 7 };
 
+// What a process sent and how long it waited, since the start of the run: the measure of the halo's cost.
+struct Traffic {
+    double bytes = 0;              // sent in ghost exchanges (new ghosts and field updates)
+    long messages = 0;             // sent in them
+    long exchanges = 0;
+    double seconds = 0;            // in the exchanges, packing included
+    double ghosts = 0;             // summed over the ghost builds (one per advection step)
+    long ghostBuilds = 0;
+    double ghostSeconds = 0;       // finding and sending the new ghosts (the exchange within it included above)
+    double migrationSeconds = 0;   // migrating and repartitioning
+    double migratedBytes = 0;
+};
+
 template <int D> class Decomposition {
 public:
     virtual ~Decomposition() = default;
@@ -22,18 +35,20 @@ public:
     // From particles that every process holds alike (a case's start time): keeps this process's share.
     virtual void share(Particles<D>& particles) = 0;
     // Removes the ghosts; sends the particles that left this process's region to their owners and takes those that
-    // entered it. First repartitions when the fluid is out of balance by more than the tolerance.
-    virtual void migrate(Particles<D>& particles) = 0;
+    // entered it. Repartitions instead when the load is out of balance by more than the tolerance: `load` is each
+    // fluid particle's share of the work (its row's pairs and one), or empty where no lists were built yet.
+    virtual void migrate(Particles<D>& particles, const std::vector<float>& load) = 0;
     // Appends the ghosts: the particles of other processes within `reach` of this process's region.
     virtual void addGhosts(Particles<D>& particles, double reach) = 0;
     // Refreshes `fields` (GhostFields) of the ghosts from their owners.
     virtual void updateGhosts(Particles<D>& particles, unsigned fields) = 0;
     // Every process's own particles, fluid first, on the root; nothing elsewhere.
     virtual Particles<D> gather(const Particles<D>& particles) const = 0;
-    // How many times the partition was computed, and the fluid imbalance after the last migration
-    // (max over processes of the fluid count / mean - 1).
+    // How many times the partition was computed, and the load imbalance last measured (max over processes of the
+    // load / mean - 1).
     virtual long partitions() const = 0;
     virtual double imbalance() const = 0;
+    virtual Traffic traffic() const = 0;
 };
 
 // Recursive coordinate bisection by Zoltan, repartitioned when the imbalance passes `tolerance`. In builds with MPI.

@@ -15,6 +15,9 @@ public:
     int rank() const override { return rank_; }
     int size() const override { return size_; }
     double max(double v) const override { return reduce(v, MPI_MAX); }
+    void max(double* values, int n) const override {
+        MPI_Allreduce(MPI_IN_PLACE, values, n, MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD);
+    }
     double min(double v) const override { return reduce(v, MPI_MIN); }
     double sum(double v) const override { return reduce(v, MPI_SUM); }
     std::int64_t sum(std::int64_t v) const override {

@@ -12,8 +12,10 @@
 
 #include <algorithm>
 #include <array>
+#include <chrono>
 #include <cstring>
 #include <limits>
+#include <numeric>
 #include <stdexcept>
 #include <type_traits>
 
@@ -90,6 +92,55 @@ template <int D> void fluidFirst(Particles<D>& P, std::size_t n) {
     P.nGhost = 0;
 }
 
+template <int D> void copyParticle(Particles<D>& P, std::size_t from, std::size_t to) {
+    P.forEachArray([&](auto& a) { a[to] = a[from]; });
+}
+
+// Compacts the particles of [first, end) that are not `gone` into [first, result), filling each hole with a
+// particle from the end of the range.
+template <int D>
+std::size_t compact(Particles<D>& P, const std::vector<char>& gone, std::size_t first, std::size_t end) {
+    for (std::size_t i = first; i < end; ++i) {
+        if (!gone[i]) continue;
+        while (end > i + 1 && gone[end - 1]) --end;
+        if (--end > i) copyParticle(P, end, i);
+    }
+    return end;
+}
+
+// Removes the particles marked `gone` and adds the `arrived` ones packed in `in`, the fluid first: a particle that
+// stays keeps its slot unless it fills a hole, so that the few particles that cross a region's faces in a step cost
+// a few moves, not a copy of every array.
+template <int D>
+void replace(Particles<D>& P, const std::vector<char>& gone, const std::vector<int>& arrived, const char* in) {
+    const std::size_t wallsFrom = P.nFluid, n = P.size();
+    const auto count = static_cast<std::size_t>(std::accumulate(arrived.begin(), arrived.end(), 0));
+    const std::size_t fluid = compact(P, gone, 0, P.nFluid);
+    const std::size_t walls = compact(P, gone, wallsFrom, n) - wallsFrom;
+    // The arrivals are unpacked past every slot the moves below touch, then moved to theirs.
+    P.resize(n + count);
+    unpack(P, in, arrived, n, everyArray);
+    const auto arrivedFluid = static_cast<std::size_t>(std::count(P.kind.begin() + static_cast<long>(n), P.kind.end(), Kind::fluid));
+    const std::size_t wallsTo = fluid + arrivedFluid, size = wallsTo + walls + (count - arrivedFluid);
+    const std::size_t parked = std::max(n, size);
+    if (parked > n) {
+        P.resize(parked + count);
+        for (std::size_t k = count; k-- > 0;) copyParticle(P, n + k, parked + k);
+    }
+    // The walls kept move from [wallsFrom, +walls) to [wallsTo, +walls): only those outside the overlap.
+    if (wallsTo > wallsFrom)
+        for (std::size_t k = 0, m = std::min(wallsTo - wallsFrom, walls); k < m; ++k)
+            copyParticle(P, wallsFrom + k, std::max(wallsTo, wallsFrom + walls) + k);
+    else
+        for (std::size_t k = 0, m = std::min(wallsFrom - wallsTo, walls); k < m; ++k)
+            copyParticle(P, std::max(wallsTo + walls, wallsFrom) + k, wallsTo + k);
+    std::size_t f = fluid, w = wallsTo + walls;
+    for (std::size_t k = 0; k < count; ++k) copyParticle(P, parked + k, P.kind[parked + k] == Kind::fluid ? f++ : w++);
+    P.resize(size);
+    P.nFluid = wallsTo;
+    P.nGhost = 0;
+}
+
 std::vector<int> displacements(const std::vector<int>& count) {
     std::vector<int> displ(count.size() + 1, 0);
     for (std::size_t r = 0; r < count.size(); ++r) displ[r + 1] = displ[r] + count[r];
@@ -103,6 +154,9 @@ std::vector<int> scaled(const std::vector<int>& count, std::size_t bytes) {
 }
 
 template <int D> class ZoltanDecomposition final : public Decomposition<D> {
+    using Clock = std::chrono::steady_clock;
+    static constexpr int ghostTag = 17;
+
 public:
     ZoltanDecomposition(const Communicator& world, const Box<D>& grid, double tolerance) :
         world_(world), grid_(grid), tolerance_(tolerance) {
@@ -122,6 +176,7 @@ public:
 
     const Communicator& communicator() const override { return world_; }
     long partitions() const override { return partitions_; }
+    Traffic traffic() const override { return traffic_; }
     double imbalance() const override { return imbalance_; }
 
     void share(Particles<D>& P) override {
@@ -130,26 +185,28 @@ public:
         for (std::size_t i = r * n / s; i < (r + 1) * n / s; ++i) slice.push_back(static_cast<std::uint32_t>(i));
         select(P, slice);
         fluidFirst(P, P.size());
-        partition(P);
-        measureImbalance(P);
+        partition(P, {});
     }
 
-    void migrate(Particles<D>& P) override {
+    void migrate(Particles<D>& P, const std::vector<float>& load) override {
+        const auto start = Clock::now();
         P.resize(P.nOwned());
         P.nGhost = 0;
-        const int self = world_.rank();
-        std::vector<int> destination(P.size(), self);
-        for (std::size_t i = 0; i < P.size(); ++i)
-            if (!inside(P.pos[i], 0.0)) destination[i] = owner(P.pos[i]);
-        send(P, destination);
-        measureImbalance(P);
+        measureImbalance(P, load);
         if (imbalance_ > tolerance_) {
-            partition(P);
-            measureImbalance(P);
+            partition(P, load);   // every particle to the owner of its new region
+        } else {
+            const int self = world_.rank();
+            std::vector<int> destination(P.size(), self);
+            for (std::size_t i = 0; i < P.size(); ++i)
+                if (!inside(P.pos[i], 0.0)) destination[i] = owner(P.pos[i]);
+            send(P, destination);
         }
+        traffic_.migrationSeconds += std::chrono::duration<double>(Clock::now() - start).count();
     }
 
     void addGhosts(Particles<D>& P, double reach) override {
+        const auto start = Clock::now();
         const int procs = world_.size(), self = world_.rank();
         std::vector<std::vector<std::uint32_t>> to(static_cast<std::size_t>(procs));
         std::vector<int> found(static_cast<std::size_t>(procs));
@@ -183,6 +240,9 @@ public:
         P.resize(owned + ghosts);
         exchange(P, owned, everyArray);
         P.nGhost = ghosts;
+        traffic_.ghosts += static_cast<double>(ghosts);
+        ++traffic_.ghostBuilds;
+        traffic_.ghostSeconds += std::chrono::duration<double>(Clock::now() - start).count();
     }
 
     void updateGhosts(Particles<D>& P, unsigned fields) override { exchange(P, P.nOwned(), fields); }
@@ -217,13 +277,13 @@ private:
             if (r != self) ++count[static_cast<std::size_t>(r)];
         std::vector<int> cursor = displacements(count);
         std::vector<std::uint32_t> leaving(static_cast<std::size_t>(cursor.back()));
-        std::vector<std::uint32_t> staying;
-        for (std::size_t i = 0; i < destination.size(); ++i) {
-            if (destination[i] == self) staying.push_back(static_cast<std::uint32_t>(i));
-            else leaving[static_cast<std::size_t>(cursor[static_cast<std::size_t>(destination[i])]++)] = static_cast<std::uint32_t>(i);
-        }
+        for (std::size_t i = 0; i < destination.size(); ++i)
+            if (destination[i] != self)
+                leaving[static_cast<std::size_t>(cursor[static_cast<std::size_t>(destination[i])]++)] = static_cast<std::uint32_t>(i);
         std::vector<int> arriving(static_cast<std::size_t>(procs));
         MPI_Alltoall(count.data(), 1, MPI_INT, arriving.data(), 1, MPI_INT, MPI_COMM_WORLD);
+        if (leaving.empty() && std::all_of(arriving.begin(), arriving.end(), [](int n) { return n == 0; }))
+            return;   // most steps: nothing to move, and the layout stays
         const std::size_t bytes = bytesPerParticle<D>(everyArray);
         const std::vector<char> out = pack(P, leaving, count, everyArray);
         const std::vector<int> sendBytes = scaled(count, bytes), recvBytes = scaled(arriving, bytes);
@@ -231,28 +291,43 @@ private:
         std::vector<char> in(static_cast<std::size_t>(recvDispl.back()));
         MPI_Alltoallv(out.data(), sendBytes.data(), sendDispl.data(), MPI_BYTE, in.data(), recvBytes.data(),
                       recvDispl.data(), MPI_BYTE, MPI_COMM_WORLD);
-        select(P, staying);
-        const std::size_t kept = P.size();
-        P.resize(kept + static_cast<std::size_t>(displacements(arriving).back()));
-        unpack(P, in.data(), arriving, kept, everyArray);
-        fluidFirst(P, P.size());
+        traffic_.migratedBytes += static_cast<double>(out.size());
+        std::vector<char> gone(destination.size());
+        for (std::size_t i = 0; i < destination.size(); ++i) gone[i] = destination[i] != self;
+        replace(P, gone, arriving, in.data());
     }
 
-    // The fields of the ghosts, [first, ...), from the processes that own them, by the plan addGhosts made.
+    // The fields of the ghosts, [first, ...), from the processes that own them, by the plan addGhosts made: a
+    // message to and from each neighbouring region only, so that the cost follows the halo, not the process count.
     void exchange(Particles<D>& P, std::size_t first, unsigned fields) {
+        const auto start = Clock::now();
         const std::size_t bytes = bytesPerParticle<D>(fields);
         const std::vector<char> out = pack(P, ghostIndex_, ghostCount_, fields);
         const std::vector<int> sendBytes = scaled(ghostCount_, bytes), recvBytes = scaled(ghostSources_, bytes);
         const std::vector<int> sendDispl = displacements(sendBytes), recvDispl = displacements(recvBytes);
         std::vector<char> in(static_cast<std::size_t>(recvDispl.back()));
-        MPI_Alltoallv(out.data(), sendBytes.data(), sendDispl.data(), MPI_BYTE, in.data(), recvBytes.data(),
-                      recvDispl.data(), MPI_BYTE, MPI_COMM_WORLD);
+        std::vector<MPI_Request> requests;
+        for (std::size_t r = 0; r < recvBytes.size(); ++r)
+            if (recvBytes[r] > 0)
+                MPI_Irecv(in.data() + recvDispl[r], recvBytes[r], MPI_BYTE, static_cast<int>(r), ghostTag, MPI_COMM_WORLD,
+                          &requests.emplace_back());
+        for (std::size_t r = 0; r < sendBytes.size(); ++r)
+            if (sendBytes[r] > 0) {
+                MPI_Isend(out.data() + sendDispl[r], sendBytes[r], MPI_BYTE, static_cast<int>(r), ghostTag, MPI_COMM_WORLD,
+                          &requests.emplace_back());
+                ++traffic_.messages;
+            }
+        MPI_Waitall(static_cast<int>(requests.size()), requests.data(), MPI_STATUSES_IGNORE);
         unpack(P, in.data(), ghostSources_, first, fields);
+        traffic_.bytes += static_cast<double>(out.size());
+        traffic_.seconds += std::chrono::duration<double>(Clock::now() - start).count();
+        ++traffic_.exchanges;
     }
 
-    // RCB over the particles held: weight 1 for a fluid particle, whose row is the work, 0 for a wall particle.
-    void partition(Particles<D>& P) {
+    // RCB over the particles held: a fluid particle weighs its load (1 without one), a wall particle nothing.
+    void partition(Particles<D>& P, const std::vector<float>& load) {
         held_ = &P;
+        load_ = &load;
         int changes = 0, gids = 0, lids = 0, imports = 0, exports = 0;
         ZOLTAN_ID_PTR importGlobal = nullptr, importLocal = nullptr, exportGlobal = nullptr, exportLocal = nullptr;
         int *importProcs = nullptr, *importParts = nullptr, *exportProcs = nullptr, *exportParts = nullptr;
@@ -265,6 +340,7 @@ private:
         Zoltan_LB_Free_Part(&importGlobal, &importLocal, &importProcs, &importParts);
         Zoltan_LB_Free_Part(&exportGlobal, &exportLocal, &exportProcs, &exportParts);
         held_ = nullptr;
+        load_ = nullptr;
         ++partitions_;
         int dims = 0;
         std::array<double, 3> lo{}, hi{};
@@ -273,10 +349,11 @@ private:
         send(P, destination);
     }
 
-    void measureImbalance(const Particles<D>& P) {
-        const double fluid = static_cast<double>(P.nFluid);
-        const double mean = world_.sum(fluid) / world_.size();
-        imbalance_ = mean > 0 ? world_.max(fluid) / mean - 1.0 : 0.0;
+    void measureImbalance(const Particles<D>& P, const std::vector<float>& load) {
+        double mine = static_cast<double>(P.nFluid);
+        if (!load.empty()) mine = std::accumulate(load.begin(), load.end(), 0.0);
+        const double mean = world_.sum(mine) / world_.size();
+        imbalance_ = mean > 0 ? world_.max(mine) / mean - 1.0 : 0.0;
     }
 
     // Whether the box of half-width `reach` around x lies inside this process's region, and on a periodic axis
@@ -329,11 +406,13 @@ private:
         return static_cast<int>(static_cast<ZoltanDecomposition*>(data)->held_->size());
     }
     static void objectList(void* data, int, int, ZOLTAN_ID_PTR global, ZOLTAN_ID_PTR local, int, float* weight, int* error) {
-        const auto& P = *static_cast<ZoltanDecomposition*>(data)->held_;
+        const auto& self = *static_cast<ZoltanDecomposition*>(data);
+        const auto& P = *self.held_;
+        const auto& load = *self.load_;
         for (std::size_t i = 0; i < P.size(); ++i) {
             global[i] = static_cast<ZOLTAN_ID_TYPE>(P.id[i]);
             local[i] = static_cast<ZOLTAN_ID_TYPE>(i);
-            weight[i] = P.kind[i] == Kind::fluid ? 1.0f : 0.0f;
+            weight[i] = P.kind[i] != Kind::fluid ? 0.0f : load.empty() ? 1.0f : load[i];
         }
         *error = ZOLTAN_OK;
     }
@@ -353,6 +432,7 @@ private:
     double tolerance_;
     Zoltan_Struct* zz_ = nullptr;
     Particles<D>* held_ = nullptr;   // what the callbacks read, during a partition
+    const std::vector<float>* load_ = nullptr;
     Vec<D> regionLo_ = Vec<D>::Constant(-std::numeric_limits<double>::infinity());
     Vec<D> regionHi_ = Vec<D>::Constant(std::numeric_limits<double>::infinity());
     std::vector<std::uint32_t> ghostIndex_;   // the particles this process sends as ghosts, destination by destination
@@ -360,6 +440,7 @@ private:
     std::vector<int> ghostSources_;           // ghosts received per source, stored in that order
     long partitions_ = 0;
     double imbalance_ = 0;
+    Traffic traffic_;
 };
 
 } // namespace

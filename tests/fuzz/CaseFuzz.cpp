@@ -48,6 +48,7 @@ const char* targetName(int target) {
     case controlDict: return "controlDict";
     case sphSchemes: return "sphSchemes";
     case physicalProperties: return "physicalProperties";
+    case decomposeParDict: return "decomposeParDict";
     default: return "none";
     }
 }
@@ -57,6 +58,7 @@ const char* shownName(int target) {
     case controlDict: return "system/controlDict";
     case sphSchemes: return "system/sphSchemes";
     case physicalProperties: return "constant/physicalProperties";
+    case decomposeParDict: return "system/decomposeParDict";
     default: return "none";
     }
 }
@@ -115,6 +117,9 @@ Outcome runOne(const std::string& text, int target, std::string* message) {
             for (const auto& w : pp.walls) (void)pp.wallIndex(w.name);
             break;
         }
+        case decomposeParDict:   // as a run on two processes reads it
+            (void)DecomposeParDict::parse(d, 2);
+            break;
         default: throw std::invalid_argument(fmt::format("no fuzz target {}", target));
         }
         return Outcome::accepted;
@@ -168,9 +173,10 @@ fs::path defaultSourceDir() {
 
 std::vector<SeedFile> loadCorpus(const fs::path& sourceDir) {
     std::vector<SeedFile> out;
-    const std::array<std::pair<const char*, int>, 4> caseFiles{{{"system/controlDict", controlDict},
+    const std::array<std::pair<const char*, int>, 5> caseFiles{{{"system/controlDict", controlDict},
                                                                 {"system/sphSchemes", sphSchemes},
                                                                 {"constant/physicalProperties", physicalProperties},
+                                                                {"system/decomposeParDict", decomposeParDict},
                                                                 {"system/particleDict", -1}}};
     for (const auto& tutorial : sortedEntries(sourceDir / "tutorials"))
         for (const auto& [file, target] : caseFiles)

@@ -1,6 +1,6 @@
 #pragma once
 // Fuzzing of the case-dictionary readers (issue 6): Dict::parse and the typed readers of system/controlDict,
-// system/sphSchemes and constant/physicalProperties, fed with mutated case files.
+// system/sphSchemes, constant/physicalProperties and system/decomposeParDict, fed with mutated case files.
 //
 // For any input the readers must either return or throw a sluice::CaseError whose message is one line. Any other
 // exception, a crash, a sanitizer report or an execution that takes longer than the watchdog's limit is a bug.
@@ -16,8 +16,8 @@
 namespace sluice::fuzz {
 
 // The dictionaries fuzzed; the index is the `target` of fuzzOne.
-enum Target : int { controlDict = 0, sphSchemes = 1, physicalProperties = 2 };
-constexpr int targetCount = 3;
+enum Target : int { controlDict = 0, sphSchemes = 1, physicalProperties = 2, decomposeParDict = 3 };
+constexpr int targetCount = 4;
 const char* targetName(int target);     // "controlDict", "sphSchemes", "physicalProperties"
 const char* shownName(int target);      // the name the readers report: "system/controlDict", ...
 

@@ -1,7 +1,7 @@
 // caseFuzzer: the mutation fuzzer of the case-dictionary readers, standalone (tests/fuzz/CaseFuzz.hpp).
 //
 //   caseFuzzer [-executions N] [-seed S] [-timeout SECONDS] [-save DIR] [-source DIR] [-allowMultiLine] [-verbose]
-//   caseFuzzer -replay TARGET FILE...      # runs saved inputs; TARGET: controlDict, sphSchemes, physicalProperties
+//   caseFuzzer -replay TARGET FILE...      # runs saved inputs; TARGET: controlDict, sphSchemes, physicalProperties, decomposeParDict
 //
 // Defaults: 1000000 executions, seed 1, timeout 1 s, save /tmp, source the tree it was built from (its tutorials/
 // and tests/fuzz/corpus/ are the seeds). A CaseError message with a '\n' or a control character (a tab aside) is a
@@ -30,7 +30,7 @@ int usage(const char* message) {
                  "caseFuzzer: %s\n"
                  "usage: caseFuzzer [-executions N] [-seed S] [-timeout SECONDS] [-save DIR] [-source DIR]\n"
                  "                  [-allowMultiLine] [-verbose]\n"
-                 "       caseFuzzer -replay controlDict|sphSchemes|physicalProperties FILE...\n",
+                 "       caseFuzzer -replay controlDict|sphSchemes|physicalProperties|decomposeParDict FILE...\n",
                  message);
     return 2;
 }
@@ -101,7 +101,7 @@ int main(int argc, char** argv) {
             const std::string t = argv[++k];
             for (int target = 0; target < targetCount; ++target)
                 if (t == targetName(target)) return replay(target, argv + k + 1, argc - k - 1);
-            return usage("-replay needs a target: controlDict, sphSchemes or physicalProperties");
+            return usage("-replay needs a target: controlDict, sphSchemes, physicalProperties or decomposeParDict");
         } else {
             return usage(("unknown or incomplete option '" + a + "'").c_str());
         }

@@ -56,10 +56,12 @@ if decomposed 2 "$work/floating"; then fail "floatingBox2D ran decomposed"; fi
 echo "floatingBox2D: refused ($(grep -m1 error "$work/floating/log.np2"))"
 
 # Killed: one of two processes, once a time after the start is written. The job must stop; its last time must be
-# whole (the straight run's state to the bit), and three processes restarting from it must end as the straight run.
+# whole (the straight run's state to the bit), and three processes restarting from it must end as the straight
+# run, repartitioning on the way (a tolerance of 0.2 % makes the flow's migrations trigger it).
 k=$work/killed
 prepare damBreak2D "$k/straight" 0.06 0.01
 cp -r "$k/straight" "$k/run"
+echo "imbalanceTolerance: 0.002" > "$k/run/system/decomposeParDict"
 "$bin/sluice" -case "$k/straight" -threads 2 > "$k/straight/log.sluice" 2>&1 || fail "the straight run"
 decomposed 2 "$k/run" & job=$!
 until [ "$(latest "$k/run")" != 0 ] || ! kill -0 $job 2> /dev/null; do sleep 0.1; done
@@ -72,3 +74,16 @@ echo "killed process $victim; the last time on disk is $time:"
 decomposed 3 "$k/run" || fail "the restart on 3 processes: $(tail -3 "$k/run/log.np3")"
 echo "restarted from $time on 3 processes, to 0.06:"
 "$bin/compareTimes" -a "$k/straight/0.06" -b "$k/run/0.06" || fail "the restart did not end as the straight run"
+partitions=$(sed -n 's/^Decomposition: .* partitioned \([0-9]*\) time.*/\1/p' "$k/run/log.np3")
+[ "${partitions:-0}" -gt 1 ] || fail "the restart never repartitioned: $(grep Decomposition "$k/run/log.np3")"
+echo "the restart repartitioned $partitions times"
+
+# The tutorial's SLURM job script, as SLURM starts it for two tasks of one thread each.
+s=$work/slurm/damBreak3D
+mkdir -p "$(dirname "$s")"
+cp -r "$src/tutorials/damBreak3D" "$s"
+sed -i -e "s/^endTime:.*/endTime: 0.005/" -e "s/^writeInterval:.*/writeInterval: 0.005/" "$s/system/controlDict"
+(cd "$s" && SLURM_SUBMIT_DIR=$s SLURM_NTASKS=2 SLURM_CPUS_PER_TASK=1 SLUICE_ETC=$src/etc PATH=$bin:$PATH ./slurmJob) ||
+  fail "the SLURM job script: $(tail -3 "$s/log.sluice" 2> /dev/null)"
+grep -q "^Processes  : 2 " "$s/log.sluice" || fail "the SLURM job did not run on 2 processes: $(head -6 "$s/log.sluice")"
+echo "the SLURM job script ran damBreak3D on 2 processes to $(latest "$s")"
