@@ -155,7 +155,7 @@ std::vector<int> scaled(const std::vector<int>& count, std::size_t bytes) {
 
 template <int D> class ZoltanDecomposition final : public Decomposition<D> {
     using Clock = std::chrono::steady_clock;
-    static constexpr int ghostTag = 17;
+    static constexpr int ghostTag = 17, migrationTag = 18;
 
 public:
     ZoltanDecomposition(const Communicator& world, const Box<D>& grid, double tolerance) :
@@ -283,14 +283,11 @@ private:
         std::vector<int> arriving(static_cast<std::size_t>(procs));
         MPI_Alltoall(count.data(), 1, MPI_INT, arriving.data(), 1, MPI_INT, MPI_COMM_WORLD);
         if (leaving.empty() && std::all_of(arriving.begin(), arriving.end(), [](int n) { return n == 0; }))
-            return;   // most steps: nothing to move, and the layout stays
+            return;   // most steps: nothing to move here, and the layout stays
         const std::size_t bytes = bytesPerParticle<D>(everyArray);
         const std::vector<char> out = pack(P, leaving, count, everyArray);
         const std::vector<int> sendBytes = scaled(count, bytes), recvBytes = scaled(arriving, bytes);
-        const std::vector<int> sendDispl = displacements(sendBytes), recvDispl = displacements(recvBytes);
-        std::vector<char> in(static_cast<std::size_t>(recvDispl.back()));
-        MPI_Alltoallv(out.data(), sendBytes.data(), sendDispl.data(), MPI_BYTE, in.data(), recvBytes.data(),
-                      recvDispl.data(), MPI_BYTE, MPI_COMM_WORLD);
+        const std::vector<char> in = transfer(out, sendBytes, recvBytes, migrationTag);
         traffic_.migratedBytes += static_cast<double>(out.size());
         std::vector<char> gone(destination.size());
         for (std::size_t i = 0; i < destination.size(); ++i) gone[i] = destination[i] != self;
@@ -303,25 +300,31 @@ private:
         const auto start = Clock::now();
         const std::size_t bytes = bytesPerParticle<D>(fields);
         const std::vector<char> out = pack(P, ghostIndex_, ghostCount_, fields);
-        const std::vector<int> sendBytes = scaled(ghostCount_, bytes), recvBytes = scaled(ghostSources_, bytes);
+        const std::vector<char> in = transfer(out, scaled(ghostCount_, bytes), scaled(ghostSources_, bytes), ghostTag);
+        unpack(P, in.data(), ghostSources_, first, fields);
+        traffic_.bytes += static_cast<double>(out.size());
+        traffic_.messages += std::count_if(ghostCount_.begin(), ghostCount_.end(), [](int n) { return n > 0; });
+        traffic_.seconds += std::chrono::duration<double>(Clock::now() - start).count();
+        ++traffic_.exchanges;
+    }
+
+    // Sends out's parts (sendBytes each, process by process) and returns what arrives (recvBytes from each), as
+    // messages between the pairs of processes that have something to say only.
+    static std::vector<char> transfer(const std::vector<char>& out, const std::vector<int>& sendBytes,
+                                      const std::vector<int>& recvBytes, int tag) {
         const std::vector<int> sendDispl = displacements(sendBytes), recvDispl = displacements(recvBytes);
         std::vector<char> in(static_cast<std::size_t>(recvDispl.back()));
         std::vector<MPI_Request> requests;
         for (std::size_t r = 0; r < recvBytes.size(); ++r)
             if (recvBytes[r] > 0)
-                MPI_Irecv(in.data() + recvDispl[r], recvBytes[r], MPI_BYTE, static_cast<int>(r), ghostTag, MPI_COMM_WORLD,
+                MPI_Irecv(in.data() + recvDispl[r], recvBytes[r], MPI_BYTE, static_cast<int>(r), tag, MPI_COMM_WORLD,
                           &requests.emplace_back());
         for (std::size_t r = 0; r < sendBytes.size(); ++r)
-            if (sendBytes[r] > 0) {
-                MPI_Isend(out.data() + sendDispl[r], sendBytes[r], MPI_BYTE, static_cast<int>(r), ghostTag, MPI_COMM_WORLD,
+            if (sendBytes[r] > 0)
+                MPI_Isend(out.data() + sendDispl[r], sendBytes[r], MPI_BYTE, static_cast<int>(r), tag, MPI_COMM_WORLD,
                           &requests.emplace_back());
-                ++traffic_.messages;
-            }
         MPI_Waitall(static_cast<int>(requests.size()), requests.data(), MPI_STATUSES_IGNORE);
-        unpack(P, in.data(), ghostSources_, first, fields);
-        traffic_.bytes += static_cast<double>(out.size());
-        traffic_.seconds += std::chrono::duration<double>(Clock::now() - start).count();
-        ++traffic_.exchanges;
+        return in;
     }
 
     // RCB over the particles held: a fluid particle weighs its load (1 without one), a wall particle nothing.

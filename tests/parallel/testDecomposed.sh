@@ -32,7 +32,8 @@ prepare() {
 }
 latest() { "$bin/sluiceListTimes" -case "$1" | tail -1; }
 dimension() { grep -q "^dimension: *3" "$1/constant/physicalProperties" && echo 3 || echo 2; }
-decomposed() { local n=$1 dir=$2; shift 2; mpirun -np "$n" "$bin/sluice" -parallel -threads 1 -case "$dir" "$@" > "$dir/log.np$n" 2>&1; }
+# A deadlock fails the test in minutes, not at the CTest timeout.
+decomposed() { local n=$1 dir=$2; shift 2; timeout 300 mpirun -np "$n" "$bin/sluice" -parallel -threads 1 -case "$dir" "$@" > "$dir/log.np$n" 2>&1; }
 
 for t in "${tutorials[@]}"; do
   dir=$work/$t
