@@ -126,7 +126,8 @@ LoadedCase<D> loadCase(const fs::path& caseDir, const ControlDict& control, cons
     }
     try {
         c.simulation = std::make_unique<Simulation<D>>(setup, std::move(start.particles), grid, start.info.time,
-                                                       start.info.step, std::move(start.bodies), std::move(decomposition));
+                                                       start.info.step, std::move(start.bodies),
+                                                       std::move(decomposition));
     } catch (const std::invalid_argument& e) {   // a grid the neighbour search cannot build
         throw CaseError(fmt::format("constant/physicalProperties: key 'domain': {}", e.what()));
     }

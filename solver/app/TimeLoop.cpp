@@ -35,18 +35,26 @@ struct Check {
 template <int D> Check failedCheck(const Simulation<D>& sim, const ControlDict& control) {
     const StepStatistics& s = sim.statistics();
     const auto& P = sim.particles();
-    auto holds = [](std::size_t i) { return i != StepStatistics::none; };
     auto at = [&](std::size_t i) { return fmt::format("particle {} at [{:.6g}]", P.id[i], fmt::join(P.pos[i], ", ")); };
+    // Failed, with the message where this process holds particle i.
+    auto failed = [](std::size_t i, const auto& message) {
+        return Check{true, i != StepStatistics::none ? message(i) : std::string()};
+    };
     if (!s.finite)
-        return {true, holds(s.firstNonFinite) ? fmt::format("the solution became non-finite (NaN or Inf): {} has rho = {}, |v| = {}",
-                                                            at(s.firstNonFinite), P.rho[s.firstNonFinite], P.vel[s.firstNonFinite].norm()) : ""};
+        return failed(s.firstNonFinite, [&](std::size_t i) {
+            return fmt::format("the solution became non-finite (NaN or Inf): {} has rho = {}, |v| = {}", at(i),
+                               P.rho[i], P.vel[i].norm());
+        });
     if (s.escaped > 0)
-        return {true, holds(s.firstEscaped) ? fmt::format("{} fluid particle(s) left the domain [{:.6g}] to [{:.6g}], the first {}",
-                                                          s.escaped, fmt::join(sim.grid().lo, ", "), fmt::join(sim.grid().hi, ", "),
-                                                          at(s.firstEscaped)) : ""};
+        return failed(s.firstEscaped, [&](std::size_t i) {
+            return fmt::format("{} fluid particle(s) left the domain [{:.6g}] to [{:.6g}], the first {}", s.escaped,
+                               fmt::join(sim.grid().lo, ", "), fmt::join(sim.grid().hi, ", "), at(i));
+        });
     if (s.densityError > control.maxDensityError)
-        return {true, holds(s.densityWorst) ? fmt::format("the density error |rho/rho0 - 1| = {:.3g} at {} exceeds maxDensityError {} of "
-                                                          "system/controlDict", s.densityError, at(s.densityWorst), control.maxDensityError) : ""};
+        return failed(s.densityWorst, [&](std::size_t i) {
+            return fmt::format("the density error |rho/rho0 - 1| = {:.3g} at {} exceeds maxDensityError {} of "
+                               "system/controlDict", s.densityError, at(i), control.maxDensityError);
+        });
     return {};
 }
 

@@ -221,7 +221,9 @@ template <int D> void Simulation<D>::refreshNeighbours() {
         std::vector<float> load;
         if (neighbours_.rows() == P.nFluid) {
             load.resize(P.nFluid);
-            forEach(P.nFluid, [&](std::size_t i) { load[i] = static_cast<float>(neighbours_.rowEnd(i) - neighbours_.rowBegin(i) + 1); });
+            forEach(P.nFluid, [&](std::size_t i) {
+                load[i] = static_cast<float>(neighbours_.rowEnd(i) - neighbours_.rowBegin(i) + 1);
+            });
         }
         decomposition_->migrate(P, load);
     }
@@ -296,7 +298,7 @@ template <int D> void Simulation<D>::freezeGeometry() {
             ns.forEachNeighbour(i, P.pos, Row::all, [&](const Neighbour<D>& n) { r = std::min(r, n.d.norm()); });
             return r;
         });
-        stats_.closestPair = std::min(stats_.closestPair, -maxOverProcesses(-closest));
+        stats_.closestPair = std::min(stats_.closestPair, minOverProcesses(closest));
     }
     if (setup_.schemes.divergenceCorrection) computeDivergenceCorrection();
     if (setup_.hasWalls) wallNormals(particles_, neighbours_, kernel_, wallNormal_);
@@ -365,14 +367,14 @@ template <int D> void Simulation<D>::cachePairGeometry() {
         }
         return rMin;
     });
-    stats_.closestPair = std::min(stats_.closestPair, -maxOverProcesses(-closest));
+    stats_.closestPair = std::min(stats_.closestPair, minOverProcesses(closest));
 }
 
 template <int D> void Simulation<D>::advance(double tStop, const std::function<void(double)>& afterSubStep) {
     updateWallSpeed();
     const StepContext step{time_, std::min(advectionStepSize(), tStop - time_)};
     refreshNeighbours();
-    // Each stage changes one field, which the next reads of the ghosts too.
+    // In a decomposed run the ghosts take the field each stage changes, which the stages after it read.
     auto stage = [&](auto act, unsigned changes) {
         for (auto& e : effects_) ((*e).*act)(*this, step);
         if (decomposition_) updateGhosts(changes);

@@ -119,6 +119,7 @@ private:
     // A decomposed run's ghosts take `fields` from their owners (then their volumes follow their densities).
     void updateGhosts(unsigned fields);
     double maxOverProcesses(double value) const { return decomposition_ ? decomposition_->communicator().max(value) : value; }
+    double minOverProcesses(double value) const { return decomposition_ ? decomposition_->communicator().min(value) : value; }
 
     CaseSetup setup_;
     Particles<D> particles_;
