@@ -51,12 +51,8 @@ add_compile_options(-fopenmp-simd -fno-math-errno -fno-trapping-math)
 # particle's sums would change in the last bit with the layout of the neighbour list, which differs from process
 # to process in a decomposed run.
 add_compile_options(--param=vect-max-peeling-for-alignment=0 --param=vect-max-version-for-alignment-checks=0)
-# No contraction of a * b + c into an FMA: GCC contracts the vector and the scalar forms of a loop differently, and
-# which form a particle's iteration takes depends on where it falls in a thread's range, so that the same particle
-# on another process (or thread) would round otherwise.
-add_compile_options(-ffp-contract=off)
-# The instruction set of a Release build: AVX2 by default (the pair loops gain from the wider vectors); a binary
-# to run elsewhere, a Debian package, names a baseline such as x86-64-v2.
+# The instruction set of a Release build: AVX2 and FMA by default (the pair loops gain from both); a binary to run
+# elsewhere, a Debian package, names a baseline such as x86-64-v2.
 set(SLUICE_MARCH x86-64-v3 CACHE STRING "-march of a Release build (native, x86-64-v2, x86-64-v3, ...)")
 if(CMAKE_BUILD_TYPE STREQUAL "Release")
   add_compile_options(-march=${SLUICE_MARCH})

@@ -2,7 +2,8 @@
 // Domain decomposition over processes: each owns the particles in its region of space and stores past them the
 // ghosts (Particles::nGhost), copies of the other processes' particles within reach of its region. A fluid
 // particle's row then holds the same neighbours as in a serial run, in the same order (by id within a cell), so
-// that its sums, and the run, are the serial run's to the bit. Simulation calls it at the points of the step where
+// that its sums, and the run, are the serial run's (to round-off where the compiler fused a multiply-add in one
+// form of a loop and not in the other; DESIGN.md section 8). Simulation calls it at the points of the step where
 // particles move between processes and where a pass reads fields that the owners have changed.
 #include "core/Particles.hpp"
 #include "neighbours/NeighbourSearch.hpp"

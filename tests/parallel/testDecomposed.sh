@@ -1,9 +1,11 @@
 #!/usr/bin/env bash
 # Decomposed runs against the serial run: each tutorial, shortened, on 1, 2 and 3 processes (oversubscribed where
-# the machine has fewer cores) must write the serial run's state to the bit, since every fluid particle sums over
-# the same neighbours in the same order whichever process holds it. Then a process is killed mid-run: the job
-# must stop with the last written time whole, and a restart from it on another number of processes must end as
-# the run that was never killed.
+# the machine has fewer cores) must write the serial run's state, since every fluid particle sums over the same
+# neighbours in the same order whichever process holds it: to the bit, or within 1e-12 relative where GCC's
+# contraction of multiply-adds differs between the vector and the scalar form of a loop (a particle's iteration
+# falls into one or the other by where it lies in a thread's range; DESIGN.md section 8). Then a process is killed
+# mid-run: the job must stop with the last written time whole, and a restart from it on another number of
+# processes must end as the run that was never killed.
 #   testDecomposed.sh BIN SOURCE [TUTORIAL ...]     (BIN: sluice, sluiceParticles, compareTimes)
 set -euo pipefail
 bin=$1 src=$2
@@ -21,16 +23,17 @@ tutorials=("$@")
 [ ${#tutorials[@]} -gt 0 ] || tutorials=(damBreak2D damBreak3D damBreakObstacle3D hydrostaticTank2D rotatingPaddle3D
                                          sloshingTank2D sloshingTankFrame2D taylorGreen2D waveFlume2D)
 
-# prepare TUTORIAL DIR END [INTERVAL]: the tutorial with its particles, ending at END, writing every INTERVAL
-# (default END/2).
+# prepare TUTORIAL DIR END [INTERVAL]: the tutorial's case files with its particles, ending at END, writing every
+# INTERVAL (default END/2).
 prepare() {
-  mkdir -p "$(dirname "$2")"
-  cp -r "$src/tutorials/$1" "$2"
+  mkdir -p "$2"
+  cp -r "$src/tutorials/$1/system" "$src/tutorials/$1/constant" "$2"   # not the times of a run in the source tree
   (cd "$2" && "$bin/sluiceParticles" > log.sluiceParticles)
   sed -i -e "s/^endTime:.*/endTime: $3/" -e "s/^writeInterval:.*/writeInterval: ${4:-$(awk "BEGIN { print $3 / 2 }")}/" \
          -e "s/^writeControl:.*/writeControl: adjustableRunTime/" -e "s/^purgeWrite:.*/purgeWrite: 0/" "$2/system/controlDict"
 }
 latest() { "$bin/sluiceListTimes" -case "$1" | tail -1; }
+same() { "$bin/compareTimes" -tolerance 1e-12 "$@"; }
 dimension() { grep -q "^dimension: *3" "$1/constant/physicalProperties" && echo 3 || echo 2; }
 # A deadlock fails the test in minutes, not at the CTest timeout.
 decomposed() { local n=$1 dir=$2; shift 2; timeout 300 mpirun -np "$n" "$bin/sluice" -parallel -threads 1 -case "$dir" "$@" > "$dir/log.np$n" 2>&1; }
@@ -44,7 +47,7 @@ for t in "${tutorials[@]}"; do
   for n in 1 2 3; do
     decomposed "$n" "$dir/np$n" || fail "$t on $n processes: $(tail -3 "$dir/np$n/log.np$n")"
     echo "$t, $n process(es), time $time:"
-    "$bin/compareTimes" -dimension "$(dimension "$dir/serial")" -a "$dir/serial/$time" -b "$dir/np$n/$time" ||
+    same -dimension "$(dimension "$dir/serial")" -a "$dir/serial/$time" -b "$dir/np$n/$time" ||
       fail "$t on $n processes differs from the serial run"
   done
 done
@@ -57,7 +60,7 @@ if decomposed 2 "$work/floating"; then fail "floatingBox2D ran decomposed"; fi
 echo "floatingBox2D: refused ($(grep -m1 error "$work/floating/log.np2"))"
 
 # Killed: one of two processes, once a time after the start is written. The job must stop; its last time must be
-# whole (the straight run's state to the bit), and three processes restarting from it must end as the straight
+# whole (the straight run's state), and three processes restarting from it must end as the straight
 # run, repartitioning on the way (a tolerance of 0.2 % makes the flow's migrations trigger it).
 k=$work/killed
 prepare damBreak2D "$k/straight" 0.06 0.01
@@ -71,18 +74,18 @@ kill -9 "$victim" || fail "no process to kill: the run ended first"
 if wait $job; then fail "the job went on after one of its processes was killed"; fi
 time=$(latest "$k/run")
 echo "killed process $victim; the last time on disk is $time:"
-"$bin/compareTimes" -a "$k/straight/$time" -b "$k/run/$time" || fail "the last time on disk is not the straight run's"
+same -a "$k/straight/$time" -b "$k/run/$time" || fail "the last time on disk is not the straight run's"
 decomposed 3 "$k/run" || fail "the restart on 3 processes: $(tail -3 "$k/run/log.np3")"
 echo "restarted from $time on 3 processes, to 0.06:"
-"$bin/compareTimes" -a "$k/straight/0.06" -b "$k/run/0.06" || fail "the restart did not end as the straight run"
+same -a "$k/straight/0.06" -b "$k/run/0.06" || fail "the restart did not end as the straight run"
 partitions=$(sed -n 's/^Decomposition: .* partitioned \([0-9]*\) time.*/\1/p' "$k/run/log.np3")
 [ "${partitions:-0}" -gt 1 ] || fail "the restart never repartitioned: $(grep Decomposition "$k/run/log.np3")"
 echo "the restart repartitioned $partitions times"
 
 # The tutorial's SLURM job script, as SLURM starts it for two tasks of one thread each.
 s=$work/slurm/damBreak3D
-mkdir -p "$(dirname "$s")"
-cp -r "$src/tutorials/damBreak3D" "$s"
+mkdir -p "$s"
+cp -r "$src/tutorials/damBreak3D/system" "$src/tutorials/damBreak3D/constant" "$src/tutorials/damBreak3D/slurmJob" "$s"
 sed -i -e "s/^endTime:.*/endTime: 0.005/" -e "s/^writeInterval:.*/writeInterval: 0.005/" "$s/system/controlDict"
 (cd "$s" && SLURM_SUBMIT_DIR=$s SLURM_NTASKS=2 SLURM_CPUS_PER_TASK=1 SLUICE_ETC=$src/etc PATH=$bin:$PATH ./slurmJob) ||
   fail "the SLURM job script: $(tail -3 "$s/log.sluice" 2> /dev/null)"
