@@ -95,9 +95,10 @@ int run(const fs::path& caseDir, const ControlDict& control, const CaseSetup& se
             logCase(caseDir, control, *loaded, threads, log);
         }))
         return 1;
-    if (!options.world) return TimeLoop<D>(caseDir, control, *loaded, log).run();
+    TimeLoop<D> loop(caseDir, control, *loaded, log);
+    if (!options.world) return loop.run();
     try {
-        return TimeLoop<D>(caseDir, control, *loaded, log).run();
+        return loop.run();
     } catch (const std::exception& e) {   // met by this process alone: the others would wait for it
         fmt::print(stderr, "error: process {}: {}\n", options.world->rank(), e.what());
         options.world->abort(1);
