@@ -7,6 +7,7 @@ add_library(sluice SHARED
   case/CaseFiles.cpp
   case/Dict.cpp
   case/TimeTable.cpp
+  core/BodyLoads.cpp
   core/Simulation.cpp
   ${EFFECTS}
   ${FUNCTIONS}

@@ -116,14 +116,7 @@ LoadedCase<D> loadCase(const fs::path& caseDir, const ControlDict& control, cons
     setup.acousticStep = control.deltaT;
     checkParticles(setup, start.particles, startName, log);
     std::unique_ptr<Decomposition<D>> decomposition;
-    if (world) {
-        // A floating body sums the fluid's force on it over its neighbours, which a decomposition spreads.
-        for (const auto& wall : setup.physics.walls)
-            if (wall.floating)
-                setup.physicsDict.sub("walls").sub(wall.name).fail(
-                    "floating", "floating bodies do not run decomposed yet: run this case without -parallel");
-        decomposition = makeDecomposition<D>(*world, grid, imbalanceTolerance);
-    }
+    if (world) decomposition = makeDecomposition<D>(*world, grid, imbalanceTolerance);
     try {
         c.simulation = std::make_unique<Simulation<D>>(setup, std::move(start.particles), grid, start.info.time,
                                                        start.info.step, std::move(start.bodies),

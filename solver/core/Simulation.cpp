@@ -123,7 +123,6 @@ Simulation<D>::Simulation(const CaseSetup& setup, Particles<D> particles, const 
                                         "which is not a floating wall of the case", bodies_[b].name));
         bodyOfWall_[static_cast<std::size_t>(wall)] = static_cast<int>(b);
     }
-    bodyLoads_.resize(bodies_.size());
     updateWallSpeed();
     updateFromDensity();
     watch([](std::size_t) {});
@@ -249,41 +248,43 @@ template <int D> void Simulation<D>::buildNeighbourLists() {
 }
 
 // The reaction to the wall terms of the momentum pass on each floating body: the same pair pressures from the
-// same geometry, so that fluid and bodies exchange momentum exactly (to round-off).
+// same geometry, so that fluid and bodies exchange momentum exactly (to round-off). Each fluid particle's terms
+// are summed in the order of its row, which is the same on every process.
 template <int D>
 template <class Fluids, class Scheme, class Geometry>
 void Simulation<D>::takeBodyLoads(const PairInputs<D, Fluids>& in, const Scheme& scheme, const Geometry& geometry) {
-    using Loads = std::vector<BodyLoad>;
     const auto& P = particles_;
     const auto& ns = neighbours_;
     const std::uint32_t* list = ns.neighbours();
-    // Deterministic: the same sums, to the last digit, whatever the number of threads.
-    bodyLoads_ = tbb::parallel_deterministic_reduce(
-        tbb::blocked_range<std::size_t>(0, nearBodies_.size(), 64), Loads(bodies_.size()),
-        [&](const auto& r, Loads loads) {
-            for (std::size_t q = r.begin(); q != r.end(); ++q) {
-                const std::size_t i = nearBodies_[q];
-                const PairState L{P.rho[i], P.p[i], in.eos.of(i).soundSpeed(P.rho[i])};
-                for (std::size_t k = ns.wallBegin(i), end = ns.rowEnd(i); k < end; ++k) {
-                    const std::uint32_t w = list[k];
-                    const int b = bodyOfWall_[static_cast<std::size_t>(P.material[w])];
-                    if (b < 0) continue;
-                    const auto& g = geometry(i, k, w);
-                    const Vec<D> onFluid = (P.mass[i] / L.rho * in.volume[w] * in.wall.pairPressure(scheme, i, w, L, P.vel[i], g) * g.dW) * g.e;
-                    Eigen::Vector3d f = Eigen::Vector3d::Zero(), arm = Eigen::Vector3d::Zero();
-                    f.template head<D>() = -onFluid;
-                    arm.template head<D>() = P.pos[w];
-                    BodyLoad& load = loads[static_cast<std::size_t>(b)];
-                    load.force += f;
-                    load.moment += (arm - bodies_[static_cast<std::size_t>(b)].centre).cross(f);
-                }
-            }
-            return loads;
-        },
-        [](Loads a, const Loads& b) {
-            for (std::size_t k = 0; k < a.size(); ++k) a[k].force += b[k].force, a[k].moment += b[k].moment;
-            return a;
-        });
+    const std::size_t nBodies = bodies_.size();
+    nearLoads_.assign(nearBodies_.size() * nBodies, BodyLoad{});
+    forEach(nearBodies_.size(), [&](std::size_t q) {
+        const std::size_t i = nearBodies_[q];
+        const PairState L{P.rho[i], P.p[i], in.eos.of(i).soundSpeed(P.rho[i])};
+        for (std::size_t k = ns.wallBegin(i), end = ns.rowEnd(i); k < end; ++k) {
+            const std::uint32_t w = list[k];
+            const int b = bodyOfWall_[static_cast<std::size_t>(P.material[w])];
+            if (b < 0) continue;
+            const auto& g = geometry(i, k, w);
+            const Vec<D> onFluid = (P.mass[i] / L.rho * in.volume[w] * in.wall.pairPressure(scheme, i, w, L, P.vel[i], g) * g.dW) * g.e;
+            Eigen::Vector3d f = Eigen::Vector3d::Zero(), arm = Eigen::Vector3d::Zero();
+            f.template head<D>() = -onFluid;
+            arm.template head<D>() = P.pos[w];
+            BodyLoad& load = nearLoads_[q * nBodies + static_cast<std::size_t>(b)];
+            load.force += f;
+            load.moment += (arm - bodies_[static_cast<std::size_t>(b)].centre).cross(f);
+        }
+    });
+}
+
+template <int D> void Simulation<D>::addBodyLoads(OrderedBodyLoads& loads) const {
+    const std::size_t nBodies = bodies_.size();
+    for (std::size_t q = 0; q < nearBodies_.size(); ++q)
+        for (std::size_t b = 0; b < nBodies; ++b) {
+            const BodyLoad& load = nearLoads_[q * nBodies + b];
+            if (load.force != Eigen::Vector3d::Zero() || load.moment != Eigen::Vector3d::Zero())
+                loads.add(particles_.id[nearBodies_[q]], -1, static_cast<int>(b), load);
+        }
 }
 
 template <int D> void Simulation<D>::freezeGeometry() {

@@ -3,6 +3,7 @@
 // Hu 2020) with position-Verlet acoustic sub-steps. Everything beyond the pressure/continuity pair interaction
 // is an Effect, built only when the case calls for it.
 #include "case/CaseFiles.hpp"
+#include "core/BodyLoads.hpp"
 #include "core/Particles.hpp"
 #include "core/RigidBody.hpp"
 #include "effects/Effect.hpp"
@@ -34,10 +35,6 @@ struct StepStatistics {
     double closestPair = std::numeric_limits<double>::infinity();   // m, over the starts of all advection steps
 };
 
-// The fluid's pressure force on a floating body and its moment about the body's centre, over one momentum pass.
-struct BodyLoad {
-    Eigen::Vector3d force = Eigen::Vector3d::Zero(), moment = Eigen::Vector3d::Zero();
-};
 
 // The kernel of a case: its type and h = hOverDx dx, with the lattice gradient correction when enabled.
 Kernel caseKernel(const CaseSetup& setup, int dimension);
@@ -71,6 +68,7 @@ public:
     std::size_t memoryBytes() const;
     // The processes of a decomposed run; null in a serial run.
     const Decomposition<D>* decomposition() const { return decomposition_.get(); }
+    const Communicator* communicator() const { return decomposition_ ? &decomposition_->communicator() : nullptr; }
 
     // What effects and passes use.
     Particles<D>& mutableParticles() { return particles_; }
@@ -92,8 +90,9 @@ public:
     // its particles' velocity (zero for a body that stays): the no-slip viscous mirror reads it.
     const std::vector<Eigen::Vector3d>& wallAngularVelocity() const { return wallOmega_; }
     std::vector<Eigen::Vector3d>& mutableWallAngularVelocity() { return wallOmega_; }
-    // Per body, the reaction to the wall terms of the last momentum pass (respondToFluid reads it).
-    const std::vector<BodyLoad>& bodyLoads() const { return bodyLoads_; }
+    // The reaction to the wall terms of the last momentum pass on each body, as each owned fluid particle near a
+    // body exerts it (respondToFluid sums them).
+    void addBodyLoads(OrderedBodyLoads& loads) const;
     // The fluid particles with a floating body's particle in their support, as the neighbour lists last found.
     const std::vector<std::uint32_t>& fluidNearBodies() const { return nearBodies_; }
     // Pressure and volume from the density, after anything changed the density.
@@ -146,7 +145,7 @@ private:
     std::vector<int> bodyOfWall_;              // per wall body: its entry in bodies_, or -1
     std::vector<Eigen::Vector3d> wallOmega_;   // per wall body
     std::vector<std::uint32_t> nearBodies_;    // the fluid particles with a floating body's particle in support
-    std::vector<BodyLoad> bodyLoads_;
+    std::vector<BodyLoad> nearLoads_;          // per particle of nearBodies_ and body: its reaction, of the last pass
     StepStatistics stats_;
     std::unique_ptr<Decomposition<D>> decomposition_;
 };

@@ -20,10 +20,11 @@ template <int D> class BodyContact {
 public:
     BodyContact(double dx, double h, double soundSpeed) : dx_(dx), skin_(0.5 * h), rate_(soundSpeed / h) {}
 
-    // Adds the contact forces and moments on every floating body to `loads` (indexed as the bodies), from the
-    // particles' positions and velocities now. `bodyOfWall`: per wall body its floating body, or -1.
+    // Adds the contact forces and moments on every floating body to `loads`, from the particles' positions and
+    // velocities now: the pairs of the floating particles this process owns. `bodyOfWall`: per wall body its
+    // floating body, or -1.
     void add(const Particles<D>& P, const std::vector<int>& bodyOfWall, const std::vector<RigidBodyState>& bodies,
-             long step, std::vector<BodyLoad>& loads) {
+             long step, OrderedBodyLoads& loads) {
         if (step != builtAt_ || moved(P) > 0.5 * skin_) findCandidates(P, bodyOfWall, step);
         for (const auto& [a, b] : candidates_) {
             const Vec<D> d = P.pos[a] - P.pos[b];
@@ -39,13 +40,8 @@ public:
             f.template head<D>() = fn * e;
             xa.template head<D>() = P.pos[a];
             xb.template head<D>() = P.pos[b];
-            auto& A = loads[static_cast<std::size_t>(ba)];
-            A.force += f;
-            A.moment += (xa - bodies[static_cast<std::size_t>(ba)].centre).cross(f);
-            if (bb < 0) continue;
-            auto& B = loads[static_cast<std::size_t>(bb)];
-            B.force -= f;
-            B.moment -= (xb - bodies[static_cast<std::size_t>(bb)].centre).cross(f);
+            loads.add(P.id[a], P.id[b], ba, {f, (xa - bodies[static_cast<std::size_t>(ba)].centre).cross(f)});
+            if (bb >= 0) loads.add(P.id[a], P.id[b], bb, {-f, (xb - bodies[static_cast<std::size_t>(bb)].centre).cross(-f)});
         }
     }
 
@@ -56,8 +52,8 @@ private:
         return most;
     }
 
-    // The pairs within dx plus the skin: a floating particle and a wall particle of another body (each pair of
-    // two floating bodies once). Rebuilt every advection step (the particles may have been reordered) and when a
+    // The pairs within dx plus the skin: a floating particle that this process owns and a wall particle of another
+    // body, a ghost or not (each pair of two floating bodies once). Rebuilt every advection step (the particles may have been reordered) and when a
     // floating particle has moved half the skin.
     void findCandidates(const Particles<D>& P, const std::vector<int>& bodyOfWall, long step) {
         builtAt_ = step;
@@ -67,7 +63,7 @@ private:
         const double cell = dx_ + skin_;
         auto floating = [&](std::size_t w) { return bodyOfWall[static_cast<std::size_t>(P.material[w])] >= 0; };
         Vec<D> lo = Vec<D>::Constant(1e300), hi = Vec<D>::Constant(-1e300);
-        for (std::size_t w = P.nFluid; w < P.size(); ++w)
+        for (std::size_t w = P.nFluid; w < P.nOwned(); ++w)
             if (P.kind[w] == Kind::wall && floating(w)) {
                 lo = lo.cwiseMin(P.pos[w]), hi = hi.cwiseMax(P.pos[w]);
                 tracked_.push_back(w);

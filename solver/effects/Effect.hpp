@@ -71,8 +71,8 @@ public:
     //    acceleration of their wall particles, which the wall model reads).
     virtual void subStep(Simulation<D>&, double /*t*/, double /*dt*/) {}
     // 8. Every acoustic sub-step, after the momentum pass, before the fluid moves on: a floating body takes the
-    //    fluid's force on it (Simulation::bodyLoads, the reaction to the wall terms just applied) and moves to the
-    //    end of the sub-step.
+    //    fluid's force on it (Simulation::addBodyLoads, the reaction to the wall terms just applied) and moves to
+    //    the end of the sub-step.
     virtual void respondToFluid(Simulation<D>&, double /*dt*/) {}
 };
 

@@ -2,8 +2,9 @@
 // sixDoFRigidBodyMotion or DualSPHysics' floatings:
 //   walls: { box: { floating: { density: 500, fixed: [x] } } }
 // A body takes the fluid's pressure force (the reaction to the wall terms of each momentum pass, Simulation::
-// bodyLoads), the reaction to the no-slip viscous term (once per advection step, as the laminar viscosity applies
-// it), its weight and its contacts (BodyContact.hpp), and moves as motion/RigidBodyDynamics.hpp integrates it. Its
+// addBodyLoads), the reaction to the no-slip viscous term (once per advection step, as the laminar viscosity
+// applies it), its weight and its contacts (BodyContact.hpp), and moves as motion/RigidBodyDynamics.hpp integrates
+// it. Every load is summed in the order of the particles' ids (core/BodyLoads.hpp), over all processes. Its
 // particles move rigidly with it and carry its velocity and acceleration, which the wall model reads. Its state is
 // part of the simulation (Simulation::bodies) and of every written time.
 #include "case/CaseError.hpp"
@@ -19,6 +20,8 @@
 #include <tbb/parallel_reduce.h>
 
 #include <algorithm>
+#include <bit>
+#include <numeric>
 #include <optional>
 
 namespace sluice {
@@ -141,7 +144,10 @@ public:
         const auto& P = sim.particles();
         const auto& ns = sim.neighbours();
         const double eps = 0.01 * sim.kernel().h();
-        for (const std::size_t i : sim.fluidNearBodies())
+        OrderedBodyLoads loads(sim.bodies().size());
+        std::vector<BodyLoad> ofParticle(sim.bodies().size());
+        for (const std::size_t i : sim.fluidNearBodies()) {
+            std::fill(ofParticle.begin(), ofParticle.end(), BodyLoad{});
             ns.forEachNeighbour(i, P.pos, Row::walls, [&](const Neighbour<D>& n) {
                 const int b = bodyOfWall_[static_cast<std::size_t>(P.material[n.j])];
                 if (b < 0 || !noSlip_[static_cast<std::size_t>(P.material[n.j])]) return;
@@ -153,10 +159,14 @@ public:
                                        noSlipViscousSummand(P, i, n.j, r, sim.kernel().dW(r), eps, body.angularVelocity,
                                                             central_);
                 x.template head<D>() = P.pos[n.j];
-                auto& load = viscous_[static_cast<std::size_t>(b)];
+                auto& load = ofParticle[static_cast<std::size_t>(b)];
                 load.force += f;
                 load.moment += (x - body.centre).cross(f);
             });
+            for (std::size_t b = 0; b < ofParticle.size(); ++b)
+                if (ofParticle[b].force != Vector3::Zero()) loads.add(P.id[i], -1, static_cast<int>(b), ofParticle[b]);
+        }
+        viscous_ = loads.total(sim.communicator());
     }
 
     // The first half of the sub-step: each body drifts to the midpoint with its velocities at t.
@@ -164,8 +174,10 @@ public:
 
     // The kick of the midpoint's forces, then the second half of the drift with the new velocities.
     void respondToFluid(Simulation<D>& sim, double dt) override {
-        std::vector<BodyLoad> loads = sim.bodyLoads();
-        contact_.add(sim.particles(), bodyOfWall_, sim.bodies(), sim.step(), loads);
+        OrderedBodyLoads terms(sim.bodies().size());
+        sim.addBodyLoads(terms);
+        contact_.add(sim.particles(), bodyOfWall_, sim.bodies(), sim.step(), terms);
+        const std::vector<BodyLoad> loads = terms.total(sim.communicator());
         for (std::size_t k = 0; k < specs_.size(); ++k) {
             auto& body = bodyOf(sim, k);
             const auto b = static_cast<std::size_t>(bodyOfWall_[static_cast<std::size_t>(specs_[k].wall)]);
@@ -181,15 +193,24 @@ private:
         return sim.mutableBodies()[static_cast<std::size_t>(bodyOfWall_[static_cast<std::size_t>(specs_[spec].wall)])];
     }
 
+    // The mass properties from the body's particles, summed in the order of their ids over every process.
     RigidBodyState startState(const Simulation<D>& sim, const FloatingSpec& spec) const {
         const auto& P = sim.particles();
-        MassSums sums(D);
-        for (std::size_t w = 0; w < P.size(); ++w)
+        std::vector<double> mine;   // per particle: id (bit for bit), position, volume
+        for (std::size_t w = P.nFluid; w < P.nOwned(); ++w)
             if (P.kind[w] == Kind::wall && P.material[w] == spec.wall) {
-                Vector3 x = Vector3::Zero();
-                x.template head<D>() = P.pos[w];
-                sums.add(x, P.mass[w] / P.rho[w]);
+                mine.push_back(std::bit_cast<double>(P.id[w]));
+                for (int k = 0; k < 3; ++k) mine.push_back(k < D ? P.pos[w][k] : 0.0);
+                mine.push_back(P.mass[w] / P.rho[w]);
             }
+        const std::vector<double> all = sim.communicator() ? sim.communicator()->gatherAll(mine) : mine;
+        std::vector<std::size_t> order(all.size() / 5);
+        std::iota(order.begin(), order.end(), 0);
+        std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+            return std::bit_cast<std::int64_t>(all[5 * a]) < std::bit_cast<std::int64_t>(all[5 * b]);
+        });
+        MassSums sums(D);
+        for (const std::size_t k : order) sums.add(Vector3(all[5 * k + 1], all[5 * k + 2], all[5 * k + 3]), all[5 * k + 4]);
         if (sums.volume() == 0)
             throw CaseError(fmt::format("constant/physicalProperties: floating wall '{}' has no particles", spec.name));
         const double mass = spec.mass ? *spec.mass : *spec.density * sums.volume();

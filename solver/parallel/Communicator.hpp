@@ -4,6 +4,7 @@
 // the identity, and it calls none of them (Simulation and TimeLoop hold no communicator then).
 #include <cstdint>
 #include <string>
+#include <vector>
 
 namespace sluice {
 
@@ -23,6 +24,8 @@ public:
     virtual bool any(bool value) const = 0;
     // The root's value, on every process.
     virtual double broadcast(double value) const = 0;
+    // Every process's `values`, one after the other in the order of the ranks, on every process.
+    virtual std::vector<double> gatherAll(const std::vector<double>& values) const = 0;
     // The message of the lowest process that has one, on the root; empty elsewhere and where none has one.
     virtual std::string firstMessage(const std::string& message) const = 0;
     // Ends every process of the run at once: for a failure that one process meets alone.

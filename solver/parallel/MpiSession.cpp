@@ -34,6 +34,16 @@ public:
         MPI_Bcast(&v, 1, MPI_DOUBLE, 0, MPI_COMM_WORLD);
         return v;
     }
+    std::vector<double> gatherAll(const std::vector<double>& values) const override {
+        const int mine = static_cast<int>(values.size());
+        std::vector<int> counts(static_cast<std::size_t>(size_)), offsets(static_cast<std::size_t>(size_), 0);
+        MPI_Allgather(&mine, 1, MPI_INT, counts.data(), 1, MPI_INT, MPI_COMM_WORLD);
+        for (std::size_t r = 1; r < counts.size(); ++r) offsets[r] = offsets[r - 1] + counts[r - 1];
+        std::vector<double> all(static_cast<std::size_t>(offsets.back() + counts.back()));
+        MPI_Allgatherv(values.data(), mine, MPI_DOUBLE, all.data(), counts.data(), offsets.data(), MPI_DOUBLE,
+                       MPI_COMM_WORLD);
+        return all;
+    }
     std::string firstMessage(const std::string& message) const override {
         // The lowest process with a message sends it to the root.
         const int mine = message.empty() ? size_ : rank_;

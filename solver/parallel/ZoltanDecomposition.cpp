@@ -2,7 +2,8 @@
 // point is a descent of the tree (Zoltan_LB_Point_PP_Assign) and the processes a particle is a ghost for are the
 // boxes its reach overlaps (Zoltan_LB_Box_PP_Assign). RCB rather than a Hilbert curve: its regions are boxes,
 // whose halo is a thin shell (surface against volume), and a repartition from the kept cuts (RCB_REUSE) moves few
-// particles. Particles travel as their arrays' bytes, array by array, through MPI_Alltoallv.
+// particles. Particles travel as their arrays' bytes, array by array, in messages between the processes that
+// exchange them only.
 #include "parallel/Decomposition.hpp"
 
 #include <mpi.h>

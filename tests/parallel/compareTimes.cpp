@@ -1,6 +1,7 @@
 // compareTimes A B: whether two written times (time directories) hold the same particles in the same state,
-// matched by id: every field's largest difference relative to its largest magnitude, and the exit status 0 when
-// all are within -tolerance (default 0: the same bits), 1 otherwise; the fields are listed where any differs.
+// matched by id, and the same floating bodies: every field's largest difference relative to its largest
+// magnitude, and the exit status 0 when all are within -tolerance (default 0: the same bits), 1 otherwise; the
+// fields are listed where any differs.
 // What the decomposed runs are checked by.
 #include "case/Arguments.hpp"
 #include "io/TimeDirectory.hpp"
@@ -18,7 +19,8 @@ using namespace sluice;
 namespace {
 
 template <int D> int compare(const std::filesystem::path& a, const std::filesystem::path& b, double tolerance) {
-    const Particles<D> P = readTimeDirectory<D>(a).particles, Q = readTimeDirectory<D>(b).particles;
+    const TimeState<D> A = readTimeDirectory<D>(a), B = readTimeDirectory<D>(b);
+    const Particles<D>&P = A.particles, &Q = B.particles;
     std::map<std::int64_t, std::size_t> inQ;
     for (std::size_t j = 0; j < Q.size(); ++j) inQ[Q.id[j]] = j;
     if (P.size() != Q.size() || inQ.size() != Q.size()) {
@@ -52,6 +54,22 @@ template <int D> int compare(const std::filesystem::path& a, const std::filesyst
     field("drho/dt", [](const auto& S, std::size_t i) { return S.drho[i]; });
     field("mass", [](const auto& S, std::size_t i) { return S.mass[i]; });
     field("kind", [](const auto& S, std::size_t i) { return static_cast<double>(S.kind[i]); });
+    if (A.bodies.size() != B.bodies.size()) {
+        fmt::print("{} and {}: {} and {} floating bodies\n", a.string(), b.string(), A.bodies.size(), B.bodies.size());
+        return 1;
+    }
+    for (std::size_t k = 0; k < A.bodies.size(); ++k) {
+        const RigidBodyState &x = A.bodies[k], &y = B.bodies[k];
+        const auto body = [&](const std::string& what, const auto& u, const auto& v) {
+            const double scale = u.cwiseAbs().maxCoeff(), relative = (u - v).cwiseAbs().maxCoeff() / (scale > 0 ? scale : 1.0);
+            worst = std::max(worst, relative);
+            report += fmt::format("  body {} {:<16} {:.3e} relative\n", x.name, what, relative);
+        };
+        body("centre", x.centre, y.centre);
+        body("orientation", x.orientation.coeffs(), y.orientation.coeffs());
+        body("velocity", x.velocity, y.velocity);
+        body("angularMomentum", x.angularMomentum, y.angularMomentum);
+    }
     const bool same = worst <= tolerance;
     if (worst > 0) fmt::print("{}", report);
     fmt::print("{} and {}: {}\n", a.string(), b.string(),

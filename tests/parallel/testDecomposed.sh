@@ -15,12 +15,16 @@ work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 fail() { echo "FAILED: $*"; exit 1; }
 
-# The end time of each shortened tutorial: some tens of advection steps, written twice.
+# The end time of each shortened tutorial: some tens of advection steps, written twice (floatingBox2D: until its
+# falling box is in the water).
 declare -A endTime=(
-  [damBreak2D]=0.03 [damBreak3D]=0.03 [damBreakObstacle3D]=0.02 [hydrostaticTank2D]=0.2 [rotatingPaddle3D]=0.01
+  [damBreak2D]=0.03 [damBreak3D]=0.03 [damBreakObstacle3D]=0.02 [floatingBox2D]=0.1 [hydrostaticTank2D]=0.2 [rotatingPaddle3D]=0.01
   [sloshingTank2D]=0.03 [sloshingTankFrame2D]=0.03 [taylorGreen2D]=0.05 [waveFlume2D]=0.04)
+# The process counts of each tutorial: floatingBox2D also on 4, whose cuts (at x = 0.2, 0.4 and 0.6 m of its tank)
+# pass through both bodies, so that each body's load is a sum over two processes.
+declare -A counts=([floatingBox2D]="1 2 3 4")
 tutorials=("$@")
-[ ${#tutorials[@]} -gt 0 ] || tutorials=(damBreak2D damBreak3D damBreakObstacle3D hydrostaticTank2D rotatingPaddle3D
+[ ${#tutorials[@]} -gt 0 ] || tutorials=(damBreak2D damBreak3D damBreakObstacle3D floatingBox2D hydrostaticTank2D rotatingPaddle3D
                                          sloshingTank2D sloshingTankFrame2D taylorGreen2D waveFlume2D)
 
 # prepare TUTORIAL DIR END [INTERVAL]: the tutorial's case files with its particles, ending at END, writing every
@@ -41,23 +45,16 @@ decomposed() { local n=$1 dir=$2; shift 2; timeout 300 mpirun -np "$n" "$bin/slu
 for t in "${tutorials[@]}"; do
   dir=$work/$t
   prepare "$t" "$dir/serial" "${endTime[$t]}"
-  for n in 1 2 3; do cp -r "$dir/serial" "$dir/np$n"; done
+  for n in ${counts[$t]:-1 2 3}; do cp -r "$dir/serial" "$dir/np$n"; done
   "$bin/sluice" -case "$dir/serial" -threads 2 > "$dir/serial/log.sluice" 2>&1 || fail "$t: the serial run: $(tail -1 "$dir/serial/log.sluice")"
   time=$(latest "$dir/serial")
-  for n in 1 2 3; do
+  for n in ${counts[$t]:-1 2 3}; do
     decomposed "$n" "$dir/np$n" || fail "$t on $n processes: $(tail -3 "$dir/np$n/log.np$n")"
     echo "$t, $n process(es), time $time:"
     same -dimension "$(dimension "$dir/serial")" -a "$dir/serial/$time" -b "$dir/np$n/$time" ||
       fail "$t on $n processes differs from the serial run"
   done
 done
-
-# A floating body is refused, once, before any work.
-prepare floatingBox2D "$work/floating" 0.01
-if decomposed 2 "$work/floating"; then fail "floatingBox2D ran decomposed"; fi
-[ "$(grep -c 'floating bodies do not run decomposed' "$work/floating/log.np2")" = 1 ] ||
-  fail "floatingBox2D: expected one error line, got: $(cat "$work/floating/log.np2")"
-echo "floatingBox2D: refused ($(grep -m1 error "$work/floating/log.np2"))"
 
 # Killed: one of two processes, once a time after the start is written. The job must stop; its last time must be
 # whole (the straight run's state), and three processes restarting from it must end as the straight
