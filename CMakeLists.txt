@@ -58,6 +58,11 @@ if(CMAKE_BUILD_TYPE STREQUAL "Release")
   add_compile_options(-march=${SLUICE_MARCH})
 endif()
 
+# The libraries' headers that nearly every file includes, parsed once per target rather than once per file: a
+# test of twenty lines spent 10 s parsing them, and the build took 13 minutes on two cores.
+set(SLUICE_PRECOMPILED <vector> <string> <filesystem> <map> <Eigen/Core> <Eigen/Geometry> <fmt/format.h>
+    <tbb/parallel_for.h> <tbb/parallel_reduce.h> <yaml-cpp/yaml.h>)
+
 add_subdirectory(solver)
 add_subdirectory(utilities)
 

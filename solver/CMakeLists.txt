@@ -34,6 +34,7 @@ target_include_directories(sluice PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(sluice PUBLIC Eigen3::Eigen yaml-cpp fmt::fmt TBB::tbb
                       VTK::CommonCore VTK::CommonDataModel VTK::IOXML)
 target_compile_definitions(sluice PRIVATE SLUICE_VERSION="${PROJECT_VERSION}")
+target_precompile_headers(sluice PRIVATE ${SLUICE_PRECOMPILED})
 # The banner's build id (generated/BuildId.hpp): the commit at build time, not at configure time.
 set(buildId ${CMAKE_CURRENT_BINARY_DIR}/generated/BuildId.hpp)
 add_custom_target(sluiceBuildId

@@ -20,9 +20,11 @@ add_executable(unitTests
 )
 target_link_libraries(unitTests PRIVATE sluice sluiceParticleGenerator GTest::gtest_main
                       VTK::FiltersSources VTK::IOGeometry)
+target_precompile_headers(unitTests PRIVATE ${SLUICE_PRECOMPILED} <gtest/gtest.h>)
 gtest_discover_tests(unitTests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 
-# Physics tests, sized for CI: each runs a short case and compares with an exact solution.
+# Physics tests: each runs a short case and compares with an exact solution. A suite named *Long (a validation at
+# a second resolution or a costlier setting) has the label `long`, which CI leaves out and tests/runLong runs.
 add_executable(physicsTests
   physics/testHydrostaticTank.cpp
   physics/testTaylorGreen.cpp
@@ -42,7 +44,9 @@ add_executable(physicsTests
 )
 target_link_libraries(physicsTests PRIVATE sluice sluiceParticleGenerator GTest::gtest_main)
 target_compile_definitions(physicsTests PRIVATE SLUICE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-gtest_discover_tests(physicsTests PROPERTIES LABELS physics DISCOVERY_TIMEOUT 60)
+target_precompile_headers(physicsTests PRIVATE physics/TestCase.hpp)
+gtest_discover_tests(physicsTests TEST_FILTER "-*Long.*" PROPERTIES LABELS physics DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(physicsTests TEST_FILTER "*Long.*" PROPERTIES LABELS long DISCOVERY_TIMEOUT 60)
 
 # The applications end to end: command line, case errors, a tutorial run.
 # The build tree and cmake are for the test of `cmake --install`.

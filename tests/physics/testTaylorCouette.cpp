@@ -92,19 +92,31 @@ Profile taylorCouette(int cellsAcrossGap, const std::string& viscousTerm = "morr
     return p;
 }
 
+// The torque per metre of depth, 4 pi mu omega R1^2 R2^2 / (R2^2 - R1^2), against the forces function's moment on
+// each cylinder: report only, as Morris' viscous term does not conserve angular momentum (DESIGN.md, walls).
+void reportProfile(int across, const Profile& p) {
+    const double torque = 4 * std::numbers::pi * 1000 * 0.1 * 1 * 1 * 4 / 3.0;
+    std::cout << fmt::format("(R2 - R1) / dx = {}: largest |u_theta - exact| / (omega R1) = {:.4f} at r = {:.3f}; "
+                             "torque on the inner cylinder {:.1f}, on the outer {:.1f} N m/m, exact -+{:.1f} "
+                             "(report only)\n", across, p.worst, p.worstR, p.innerTorque, p.outerTorque, torque);
+}
+
 } // namespace
 
-// The profile converges to the formula, within the issue's 2 % of omega R1 at two resolutions, and the error falls
-// at least as dx (measured over t 11-12: 1.2 % at (R2 - R1) / dx = 32, 0.3 % at 48; 2.0 % at 16 and 1.3 % at 24).
-TEST(TaylorCouette, RotatingInnerCylinderProfileConvergesToTheCouetteSolution) {
+// The profile within the issue's 2 % of omega R1 at 32 across (measured 1.2 % over t 11-12).
+TEST(TaylorCouette, RotatingInnerCylinderProfileIsTheCouetteSolution) {
+    const Profile p = taylorCouette(32);
+    reportProfile(32, p);
+    EXPECT_GE(p.rings, 31);
+    EXPECT_LT(p.worst, 0.02) << "the profile within 2 % of omega R1 at 32 across (measured 1.2 %)";
+}
+
+// Long (4 times the run above): within 2 % at two resolutions, and the error falls at least as dx (measured 1.2 %
+// at (R2 - R1) / dx = 32, 0.3 % at 48; 2.0 % at 16 and 1.3 % at 24).
+TEST(TaylorCouetteLong, RotatingInnerCylinderProfileConvergesToTheCouetteSolution) {
     const Profile coarse = taylorCouette(32), fine = taylorCouette(48);
-    // The torque per metre of depth, 4 pi mu omega R1^2 R2^2 / (R2^2 - R1^2), against the forces function's moment
-    // on each cylinder: report only, as Morris' viscous term does not conserve angular momentum (DESIGN.md, walls).
-    const double torque = 4 * std::numbers::pi * 1000 * 0.1 * 1 * 1 * 4 / 3.0;
-    for (const auto& [n, p] : {std::pair{32, coarse}, std::pair{48, fine}})
-        std::cout << fmt::format("(R2 - R1) / dx = {}: largest |u_theta - exact| / (omega R1) = {:.4f} at r = {:.3f}; "
-                                 "torque on the inner cylinder {:.1f}, on the outer {:.1f} N m/m, exact -+{:.1f} "
-                                 "(report only)\n", n, p.worst, p.worstR, p.innerTorque, p.outerTorque, torque);
+    reportProfile(32, coarse);
+    reportProfile(48, fine);
     EXPECT_GE(coarse.rings, 31);
     EXPECT_GE(fine.rings, 47);
     EXPECT_LT(coarse.worst, 0.02) << "the profile within 2 % of omega R1 at 32 across (measured 1.2 %)";

@@ -6,7 +6,7 @@
 // - kh = 1: the tutorial as it is (S/h = 0.1, h/dx = 20), over three periods from t = 2.1 s (the ramp and the wave
 //   front have passed the gauges) to 5.18 s (the wave reflected at the far end arrives after 5.2 s);
 // - kh = 2 (T = 0.646 s, S/h = 0.05, h/dx = 40, a 2.5 m flume), over four periods from t = 3.1 s; the reflected
-//   wave, at the group velocity 0.56 m/s, is back at the gauges after 8 s.
+//   wave, at the group velocity 0.56 m/s, is back at the gauges after 8 s. Six times the cost of kh = 1: long.
 // The height is the first harmonic at the piston's frequency, 2 |a1| by least squares: the surface's particle
 // noise (1-2 mm, a tenth of H) and the second harmonic bias max - min, not a1. The gauges' mean must lie within 5 %
 // of Biesel (the bound), each gauge within 8 % (their spread between runs that differ only in the
@@ -77,7 +77,7 @@ TEST(WaveMaker, PistonWaveHeightIsBieselsAtKh1) {
     expectBieselHeights(c, 0.02, 1.028013, 2.1, 3);   // the tutorial's stroke and period
 }
 
-TEST(WaveMaker, PistonWaveHeightIsBieselsAtKh2) {
+TEST(WaveMakerLong, PistonWaveHeightIsBieselsAtKh2) {
     cases::TestCase c("waveFlume2D", "waveMakerKh2");
     c.set("system/controlDict", "endTime", "5.7");
     c.set("system/controlDict", "writeInterval", "5.7");
