@@ -126,7 +126,7 @@ struct ControlDict {
 // defaults otherwise). `method` is rcb, recursive coordinate bisection, the one offered.
 struct DecomposeParDict {
     std::optional<int> numberOfSubdomains;   // where given, the number of processes the run must have
-    double imbalanceTolerance = 0.05;        // repartition when a process holds this much more fluid than the mean
+    double imbalanceTolerance = 0.05;        // repartition when a process's load is this much above the mean
 
     static DecomposeParDict read(const std::filesystem::path& caseDir, int processes);
     static DecomposeParDict parse(const Dict& d, int processes);
