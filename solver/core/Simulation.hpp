@@ -35,7 +35,6 @@ struct StepStatistics {
     double closestPair = std::numeric_limits<double>::infinity();   // m, over the starts of all advection steps
 };
 
-
 // The kernel of a case: its type and h = hOverDx dx, with the lattice gradient correction when enabled.
 Kernel caseKernel(const CaseSetup& setup, int dimension);
 

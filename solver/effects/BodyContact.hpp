@@ -40,8 +40,9 @@ public:
             f.template head<D>() = fn * e;
             xa.template head<D>() = P.pos[a];
             xb.template head<D>() = P.pos[b];
-            loads.add(P.id[a], P.id[b], ba, {f, (xa - bodies[static_cast<std::size_t>(ba)].centre).cross(f)});
-            if (bb >= 0) loads.add(P.id[a], P.id[b], bb, {-f, (xb - bodies[static_cast<std::size_t>(bb)].centre).cross(-f)});
+            const auto centre = [&](int body) { return bodies[static_cast<std::size_t>(body)].centre; };
+            loads.add(P.id[a], P.id[b], ba, {f, (xa - centre(ba)).cross(f)});
+            if (bb >= 0) loads.add(P.id[a], P.id[b], bb, {-f, (xb - centre(bb)).cross(-f)});
         }
     }
 
@@ -53,8 +54,8 @@ private:
     }
 
     // The pairs within dx plus the skin: a floating particle that this process owns and a wall particle of another
-    // body, a ghost or not (each pair of two floating bodies once). Rebuilt every advection step (the particles may have been reordered) and when a
-    // floating particle has moved half the skin.
+    // body, a ghost or not (each pair of two floating bodies once). Rebuilt every advection step (the particles may
+    // have been reordered) and when a floating particle has moved half the skin.
     void findCandidates(const Particles<D>& P, const std::vector<int>& bodyOfWall, long step) {
         builtAt_ = step;
         candidates_.clear();

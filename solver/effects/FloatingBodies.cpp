@@ -210,7 +210,7 @@ private:
             return std::bit_cast<std::int64_t>(all[5 * a]) < std::bit_cast<std::int64_t>(all[5 * b]);
         });
         MassSums sums(D);
-        for (const std::size_t k : order) sums.add(Vector3(all[5 * k + 1], all[5 * k + 2], all[5 * k + 3]), all[5 * k + 4]);
+        for (const std::size_t k : order) sums.add(Vector3(&all[5 * k + 1]), all[5 * k + 4]);
         if (sums.volume() == 0)
             throw CaseError(fmt::format("constant/physicalProperties: floating wall '{}' has no particles", spec.name));
         const double mass = spec.mass ? *spec.mass : *spec.density * sums.volume();

@@ -61,7 +61,8 @@ template <int D> int compare(const std::filesystem::path& a, const std::filesyst
     for (std::size_t k = 0; k < A.bodies.size(); ++k) {
         const RigidBodyState &x = A.bodies[k], &y = B.bodies[k];
         const auto body = [&](const std::string& what, const auto& u, const auto& v) {
-            const double scale = u.cwiseAbs().maxCoeff(), relative = (u - v).cwiseAbs().maxCoeff() / (scale > 0 ? scale : 1.0);
+            const double scale = u.cwiseAbs().maxCoeff();
+            const double relative = (u - v).cwiseAbs().maxCoeff() / (scale > 0 ? scale : 1.0);
             worst = std::max(worst, relative);
             report += fmt::format("  body {} {:<16} {:.3e} relative\n", x.name, what, relative);
         };

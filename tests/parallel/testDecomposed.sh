@@ -18,14 +18,16 @@ fail() { echo "FAILED: $*"; exit 1; }
 # The end time of each shortened tutorial: some tens of advection steps, written twice (floatingBox2D: until its
 # falling box is in the water).
 declare -A endTime=(
-  [damBreak2D]=0.03 [damBreak3D]=0.03 [damBreakObstacle3D]=0.02 [floatingBox2D]=0.1 [floatingBox3D]=0.03 [hydrostaticTank2D]=0.2 [rotatingPaddle3D]=0.01
-  [sloshingTank2D]=0.03 [sloshingTankFrame2D]=0.03 [taylorGreen2D]=0.05 [waveFlume2D]=0.04)
+  [damBreak2D]=0.03 [damBreak3D]=0.03 [damBreakObstacle3D]=0.02 [floatingBox2D]=0.1 [floatingBox3D]=0.03
+  [hydrostaticTank2D]=0.2 [rotatingPaddle3D]=0.01 [sloshingTank2D]=0.03 [sloshingTankFrame2D]=0.03
+  [taylorGreen2D]=0.05 [waveFlume2D]=0.04)
 # The process counts of each tutorial: floatingBox2D also on 4, whose cuts (at x = 0.2, 0.4 and 0.6 m of its tank)
 # pass through both bodies, so that each body's load is a sum over two processes.
 declare -A counts=([floatingBox2D]="1 2 3 4")
 tutorials=("$@")
-[ ${#tutorials[@]} -gt 0 ] || tutorials=(damBreak2D damBreak3D damBreakObstacle3D floatingBox2D floatingBox3D hydrostaticTank2D rotatingPaddle3D
-                                         sloshingTank2D sloshingTankFrame2D taylorGreen2D waveFlume2D)
+[ ${#tutorials[@]} -gt 0 ] || tutorials=(damBreak2D damBreak3D damBreakObstacle3D floatingBox2D floatingBox3D
+                                         hydrostaticTank2D rotatingPaddle3D sloshingTank2D sloshingTankFrame2D
+                                         taylorGreen2D waveFlume2D)
 
 # prepare TUTORIAL DIR END [INTERVAL]: the tutorial's case files with its particles, ending at END, writing every
 # INTERVAL (default END/2). floatingBox3D, as no tutorial has a floating body in 3-D: damBreak3D with a box floating
