@@ -58,8 +58,8 @@ if(CMAKE_BUILD_TYPE STREQUAL "Release")
   add_compile_options(-march=${SLUICE_MARCH})
 endif()
 
-# The libraries' headers that nearly every file includes, parsed once per target rather than once per file: a
-# test of twenty lines spent 10 s parsing them, and the build took 13 minutes on two cores.
+# The libraries' headers that nearly every file includes, parsed once per target rather than once per file:
+# parsing them was most of a test file's compile time.
 set(SLUICE_PRECOMPILED <vector> <string> <filesystem> <map> <Eigen/Core> <Eigen/Geometry> <fmt/format.h>
     <tbb/parallel_for.h> <tbb/parallel_reduce.h> <yaml-cpp/yaml.h>)
 
