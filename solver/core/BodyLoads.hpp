@@ -6,10 +6,17 @@
 
 #include <Eigen/Core>
 
+#include <bit>
 #include <cstdint>
 #include <vector>
 
 namespace sluice {
+
+// Every process's rows of `width` numbers, gathered on every process and sorted by their first `key` numbers,
+// which are integers stored bit for bit (std::bit_cast): the same rows in the same order, whatever the order
+// each process held them in and however many processes there are (world: null in a serial run).
+std::vector<double> gatherInKeyOrder(const Communicator* world, std::vector<double> rows, std::size_t width,
+                                     std::size_t key);
 
 // A force on a body and its moment about the body's centre.
 struct BodyLoad {
@@ -19,21 +26,22 @@ struct BodyLoad {
 class OrderedBodyLoads {
 public:
     explicit OrderedBodyLoads(std::size_t bodies) : bodies_(bodies) {}
-    // The load on `body` that particle `id` exerts (`other`: the other particle of a pair's term, else -1).
+    // The load on `body` that particle `id` exerts (`other`: the other particle of a pair's term, else -1). A zero
+    // load adds nothing to the sum, and is left out.
     void add(std::int64_t id, std::int64_t other, int body, const BodyLoad& load) {
-        terms_.push_back({id, other, body, load});
+        if (load.force == Eigen::Vector3d::Zero() && load.moment == Eigen::Vector3d::Zero()) return;
+        terms_.insert(terms_.end(), {std::bit_cast<double>(id), std::bit_cast<double>(other),
+                                     std::bit_cast<double>(static_cast<std::int64_t>(body))});
+        terms_.insert(terms_.end(), load.force.data(), load.force.data() + 3);
+        terms_.insert(terms_.end(), load.moment.data(), load.moment.data() + 3);
     }
     // Each body's load, the terms of every process in the order of their ids (world: null in a serial run).
     std::vector<BodyLoad> total(const Communicator* world) const;
 
 private:
-    struct Term {
-        std::int64_t id, other;
-        int body;
-        BodyLoad load;
-    };
+    static constexpr std::size_t termSize = 9;   // id, other, body (the key), force, moment
     std::size_t bodies_;
-    std::vector<Term> terms_;
+    std::vector<double> terms_;
 };
 
 } // namespace sluice

@@ -280,11 +280,8 @@ void Simulation<D>::takeBodyLoads(const PairInputs<D, Fluids>& in, const Scheme&
 template <int D> void Simulation<D>::addBodyLoads(OrderedBodyLoads& loads) const {
     const std::size_t nBodies = bodies_.size();
     for (std::size_t q = 0; q < nearBodies_.size(); ++q)
-        for (std::size_t b = 0; b < nBodies; ++b) {
-            const BodyLoad& load = nearLoads_[q * nBodies + b];
-            if (load.force != Eigen::Vector3d::Zero() || load.moment != Eigen::Vector3d::Zero())
-                loads.add(particles_.id[nearBodies_[q]], -1, static_cast<int>(b), load);
-        }
+        for (std::size_t b = 0; b < nBodies; ++b)
+            loads.add(particles_.id[nearBodies_[q]], -1, static_cast<int>(b), nearLoads_[q * nBodies + b]);
 }
 
 template <int D> void Simulation<D>::freezeGeometry() {

@@ -21,7 +21,6 @@
 
 #include <algorithm>
 #include <bit>
-#include <numeric>
 #include <optional>
 
 namespace sluice {
@@ -163,8 +162,7 @@ public:
                 load.force += f;
                 load.moment += (x - body.centre).cross(f);
             });
-            for (std::size_t b = 0; b < ofParticle.size(); ++b)
-                if (ofParticle[b].force != Vector3::Zero()) loads.add(P.id[i], -1, static_cast<int>(b), ofParticle[b]);
+            for (std::size_t b = 0; b < ofParticle.size(); ++b) loads.add(P.id[i], -1, static_cast<int>(b), ofParticle[b]);
         }
         viscous_ = loads.total(sim.communicator());
     }
@@ -203,14 +201,9 @@ private:
                 for (int k = 0; k < 3; ++k) mine.push_back(k < D ? P.pos[w][k] : 0.0);
                 mine.push_back(P.mass[w] / P.rho[w]);
             }
-        const std::vector<double> all = sim.communicator() ? sim.communicator()->gatherAll(mine) : mine;
-        std::vector<std::size_t> order(all.size() / 5);
-        std::iota(order.begin(), order.end(), 0);
-        std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
-            return std::bit_cast<std::int64_t>(all[5 * a]) < std::bit_cast<std::int64_t>(all[5 * b]);
-        });
+        const std::vector<double> all = gatherInKeyOrder(sim.communicator(), std::move(mine), 5, 1);
         MassSums sums(D);
-        for (const std::size_t k : order) sums.add(Vector3(&all[5 * k + 1]), all[5 * k + 4]);
+        for (std::size_t k = 0; k < all.size(); k += 5) sums.add(Vector3(&all[k + 1]), all[k + 4]);
         if (sums.volume() == 0)
             throw CaseError(fmt::format("constant/physicalProperties: floating wall '{}' has no particles", spec.name));
         const double mass = spec.mass ? *spec.mass : *spec.density * sums.volume();
