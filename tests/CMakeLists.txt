@@ -17,6 +17,7 @@ add_executable(unitTests
   unit/testParticleGenerator.cpp
   unit/testStlRegions.cpp
   unit/testFunctions.cpp
+  unit/testBalance.cpp
 )
 target_link_libraries(unitTests PRIVATE sluice sluiceParticleGenerator GTest::gtest_main
                       VTK::FiltersSources VTK::IOGeometry)

@@ -110,13 +110,13 @@ CaseTime<D> readCaseTime(const fs::path& caseDir, const CaseSetup& base, const s
 template <int D>
 LoadedCase<D> loadCase(const fs::path& caseDir, const ControlDict& control, const CaseSetup& base,
                        const std::string& startName, std::ostream& log, const Communicator* world,
-                       double imbalanceTolerance) {
+                       const DecomposeParDict& decomposeParDict) {
     auto [setup, start, grid] = readCaseTime<D>(caseDir, base, startName);
     LoadedCase<D> c{startName, nullptr, {}};
     setup.acousticStep = control.deltaT;
     checkParticles(setup, start.particles, startName, log);
     std::unique_ptr<Decomposition<D>> decomposition;
-    if (world) decomposition = makeDecomposition<D>(*world, grid, imbalanceTolerance);
+    if (world) decomposition = makeDecomposition<D>(*world, grid, decomposeParDict);
     try {
         c.simulation = std::make_unique<Simulation<D>>(setup, std::move(start.particles), grid, start.info.time,
                                                        start.info.step, std::move(start.bodies),
@@ -138,8 +138,8 @@ LoadedCase<D> loadCase(const fs::path& caseDir, const ControlDict& control, cons
 template CaseTime<2> readCaseTime<2>(const fs::path&, const CaseSetup&, const std::string&);
 template CaseTime<3> readCaseTime<3>(const fs::path&, const CaseSetup&, const std::string&);
 template LoadedCase<2> loadCase<2>(const fs::path&, const ControlDict&, const CaseSetup&, const std::string&,
-                                   std::ostream&, const Communicator*, double);
+                                   std::ostream&, const Communicator*, const DecomposeParDict&);
 template LoadedCase<3> loadCase<3>(const fs::path&, const ControlDict&, const CaseSetup&, const std::string&,
-                                   std::ostream&, const Communicator*, double);
+                                   std::ostream&, const Communicator*, const DecomposeParDict&);
 
 } // namespace sluice

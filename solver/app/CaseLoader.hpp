@@ -39,10 +39,10 @@ template <int D>
 CaseTime<D> readCaseTime(const std::filesystem::path& caseDir, const CaseSetup& setup, const std::string& timeName);
 
 // Every check of the start time against the case comes before any work: a CaseError. Warnings go to `log`. With
-// `world`, the simulation is decomposed over its processes, and repartitioned past `imbalanceTolerance`.
+// `world`, the simulation is decomposed over its processes as `decomposition` says.
 template <int D>
 LoadedCase<D> loadCase(const std::filesystem::path& caseDir, const ControlDict& control, const CaseSetup& setup,
                        const std::string& startName, std::ostream& log, const Communicator* world = nullptr,
-                       double imbalanceTolerance = 0);
+                       const DecomposeParDict& decomposition = {});
 
 } // namespace sluice

@@ -89,9 +89,9 @@ int run(const fs::path& caseDir, const ControlDict& control, const CaseSetup& se
         int threads, const RunOptions& options, std::ostream& log) {
     std::optional<LoadedCase<D>> loaded;
     if (!agreeOnSetup(options.world, [&] {
-            const double tolerance =
-                options.world ? DecomposeParDict::read(caseDir, options.world->size()).imbalanceTolerance : 0.0;
-            loaded.emplace(loadCase<D>(caseDir, control, setup, startName, log, options.world, tolerance));
+            const DecomposeParDict decomposition =
+                options.world ? DecomposeParDict::read(caseDir, options.world->size()) : DecomposeParDict{};
+            loaded.emplace(loadCase<D>(caseDir, control, setup, startName, log, options.world, decomposition));
             logCase(caseDir, control, *loaded, threads, log);
         }))
         return 1;

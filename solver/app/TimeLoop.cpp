@@ -200,8 +200,9 @@ template <int D> void TimeLoop<D>::logEnd() const {
         const Traffic t = d->traffic();
         auto mean = [&](double x) { return world.sum(x) / world.size(); };
         const double builds = std::max<double>(1.0, static_cast<double>(t.ghostBuilds));
-        fmt::print(log_, "Decomposition: {} processes, partitioned {} time(s); load imbalance last measured {:.2f} %\n",
-                   world.size(), d->partitions(), 100 * d->imbalance());
+        fmt::print(log_, "Decomposition: {} processes balanced by {}, partitioned {} time(s); imbalance last measured "
+                         "{:.2f} %\n", world.size(), d->balance() == Balance::time ? "time" : "pairs", d->partitions(),
+                   100 * d->imbalance());
         fmt::print(log_, "Halo: per process and advection step (means over the processes) {:.0f} ghosts, {:.3g} MB "
                          "sent in {:.3g} messages of {:.3g} exchanges, {:.3g} MB migrated; of the {:.3g} s wall, "
                          "{:.3g} s in ghost exchanges, {:.3g} s finding the ghosts, {:.3g} s migrating\n",

@@ -233,9 +233,10 @@ DecomposeParDict DecomposeParDict::read(const fs::path& caseDir, int processes) 
 }
 
 DecomposeParDict DecomposeParDict::parse(const Dict& d, int processes) {
-    d.allowOnly({"numberOfSubdomains", "method", "imbalanceTolerance"});
+    d.allowOnly({"numberOfSubdomains", "method", "balance", "imbalanceTolerance"});
     DecomposeParDict c;
     (void)d.choiceOr("method", {"rcb"}, "rcb");
+    c.balance = d.choiceOr("balance", {"time", "pairs"}, "time") == "time" ? Balance::time : Balance::pairs;
     if (d.has("numberOfSubdomains")) {
         c.numberOfSubdomains = d.get<int>("numberOfSubdomains");
         if (*c.numberOfSubdomains != processes)

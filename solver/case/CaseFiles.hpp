@@ -122,11 +122,17 @@ struct ControlDict {
     static ControlDict parse(const Dict& d);   // the same checks on a dictionary already read
 };
 
+// How a decomposed run shares the work out: `time`, each process a share of the pairs in proportion to the speed
+// its pair passes are measured at, so that a slower or busier core gets less and the processes reach each exchange
+// together; `pairs`, equal shares of the pairs.
+enum class Balance { time, pairs };
+
 // system/decomposeParDict, which a run with -parallel reads where the case has one (OpenFOAM's file; its
 // defaults otherwise). `method` is rcb, recursive coordinate bisection, the one offered.
 struct DecomposeParDict {
     std::optional<int> numberOfSubdomains;   // where given, the number of processes the run must have
-    double imbalanceTolerance = 0.05;        // repartition when a process's load is this much above the mean
+    Balance balance = Balance::time;
+    double imbalanceTolerance = 0.05;        // repartition when a process's time (or load) is this much above its share
 
     static DecomposeParDict read(const std::filesystem::path& caseDir, int processes);
     static DecomposeParDict parse(const Dict& d, int processes);

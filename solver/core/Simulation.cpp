@@ -10,6 +10,7 @@
 #include <tbb/parallel_reduce.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 
 namespace sluice {
@@ -185,6 +186,14 @@ template <int D> void Simulation<D>::updateWallSpeed() {
     wallSpeed_ = maxOverProcesses(wallSpeed_);
 }
 
+template <int D> template <class Pass> void Simulation<D>::pairPass(const Pass& pass) {
+    if (!decomposition_) return pass();
+    const auto start = std::chrono::steady_clock::now();
+    pass();
+    work_.seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    ++work_.passes;
+}
+
 template <int D> void Simulation<D>::updateGhosts(unsigned fields) {
     auto& P = particles_;
     decomposition_->updateGhosts(P, fields);
@@ -217,14 +226,14 @@ template <int D> void Simulation<D>::refreshNeighbours() {
         }
     if (decomposition_) {
         // A fluid particle's load: the pairs of its row, which the passes walk, and its own update.
-        std::vector<float> load;
         if (neighbours_.rows() == P.nFluid) {
-            load.resize(P.nFluid);
+            work_.load.resize(P.nFluid);
             forEach(P.nFluid, [&](std::size_t i) {
-                load[i] = static_cast<float>(neighbours_.rowEnd(i) - neighbours_.rowBegin(i) + 1);
+                work_.load[i] = static_cast<float>(neighbours_.rowEnd(i) - neighbours_.rowBegin(i) + 1);
             });
         }
-        decomposition_->migrate(P, load);
+        decomposition_->migrate(P, work_);
+        work_ = {};
     }
     if (step_ % setup_.schemes.sortEvery == 0) neighbours_.sortByCell(P);
     if (decomposition_) decomposition_->addGhosts(P, neighbours_.cutoff());
@@ -372,10 +381,11 @@ template <int D> void Simulation<D>::advance(double tStop, const std::function<v
     updateWallSpeed();
     const StepContext step{time_, std::min(advectionStepSize(), tStop - time_)};
     refreshNeighbours();
-    // In a decomposed run the ghosts take the field each stage changes, which the stages after it read.
+    // In a decomposed run the ghosts take the field a stage changed, which the stages after it read.
     auto stage = [&](auto act, unsigned changes) {
-        for (auto& e : effects_) ((*e).*act)(*this, step);
-        if (decomposition_) updateGhosts(changes);
+        bool acted = false;
+        for (auto& e : effects_) acted = ((*e).*act)(*this, step) || acted;
+        if (decomposition_ && acted) updateGhosts(changes);
     };
     stage(&Effect<D>::filterDensity, ghostDensities);
     // The position corrections move particles by a small fraction of dx after the lists are built; the pairs
@@ -437,7 +447,7 @@ void Simulation<D>::acousticStep(double dt, const Geometry& geometry, const Flui
     const unsigned moving = setup_.schemes.geometry == GeometryMode::updated ? ghostPositions : 0u;
     if (decomposition_) updateGhosts(ghostDensities | moving);
     auto passes = [&](const auto& scheme) {
-        forEach(n, [&](std::size_t i) { P.acc[i] = momentum(in, scheme, geometry, i); });
+        pairPass([&] { forEach(n, [&](std::size_t i) { P.acc[i] = momentum(in, scheme, geometry, i); }); });
         if (!bodies_.empty()) {
             takeBodyLoads(in, scheme, geometry);
             for (auto& e : effects_) e->respondToFluid(*this, dt);
@@ -447,7 +457,7 @@ void Simulation<D>::acousticStep(double dt, const Geometry& geometry, const Flui
             P.pos[i] += 0.5 * dt * P.vel[i];
         });
         if (decomposition_) updateGhosts(ghostVelocities | moving);
-        forEach(n, [&](std::size_t i) { P.drho[i] = continuity(in, scheme, geometry, i); });
+        pairPass([&] { forEach(n, [&](std::size_t i) { P.drho[i] = continuity(in, scheme, geometry, i); }); });
     };
     if (setup_.schemes.scheme == SchemeType::riemann)
         passes(RiemannScheme{{setup_.schemes.eta, setup_.schemes.limiter}});

@@ -116,6 +116,8 @@ private:
     void computeDivergenceCorrection();
     // A decomposed run's ghosts take `fields` from their owners (then their volumes follow their densities).
     void updateGhosts(unsigned fields);
+    // Runs a pass over the fluid rows; a decomposed run times it, the measure of its speed for the load balance.
+    template <class Pass> void pairPass(const Pass& pass);
     double maxOverProcesses(double value) const { return decomposition_ ? decomposition_->communicator().max(value) : value; }
     double minOverProcesses(double value) const { return decomposition_ ? decomposition_->communicator().min(value) : value; }
 
@@ -147,6 +149,7 @@ private:
     std::vector<BodyLoad> nearLoads_;          // per particle of nearBodies_ and body: its reaction, of the last pass
     StepStatistics stats_;
     std::unique_ptr<Decomposition<D>> decomposition_;
+    Workload work_;                            // decomposed: the pair passes since the last migration
 };
 
 } // namespace sluice

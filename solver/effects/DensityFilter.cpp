@@ -39,8 +39,8 @@ public:
     }
     bool active() const override { return type_ != "none"; }
 
-    void filterDensity(Simulation<D>& sim, const StepContext&) override {
-        if (sim.step() % every_ != 0) return;
+    bool filterDensity(Simulation<D>& sim, const StepContext&) override {
+        if (sim.step() % every_ != 0) return false;   // the step, the same on every process
         auto& P = sim.mutableParticles();
         auto& filtered = sim.scratch();
         filtered.resize(P.nFluid);
@@ -53,6 +53,7 @@ public:
         });
         std::copy(filtered.begin(), filtered.end(), P.rho.begin());
         sim.updateFromDensity();
+        return true;
     }
 
 private:

@@ -54,15 +54,17 @@ public:
     // 0. Once, when the simulation is built from its start time: state the effect owns (the walls' kinematics).
     virtual void initialise(Simulation<D>&) {}
     // The stages of an advection step, in the order the solver runs them (DESIGN.md section 4). Within a stage
-    // the effects commute, so their order there (by name) changes round-off only.
+    // the effects commute, so their order there (by name) changes round-off only. Stages 1-4 return whether the
+    // effect acted (false: it left every particle as it was this step), by a rule that no process's particles
+    // decide, so that a decomposed run skips the ghosts' update after a stage where none acted on any process.
     // 1. After the neighbour lists are refreshed: density filters and reinitialisation.
-    virtual void filterDensity(Simulation<D>&, const StepContext&) {}
+    virtual bool filterDensity(Simulation<D>&, const StepContext&) { return false; }
     // 2. Small position corrections (shifting), before the pair geometry is taken.
-    virtual void shiftPositions(Simulation<D>&, const StepContext&) {}
+    virtual bool shiftPositions(Simulation<D>&, const StepContext&) { return false; }
     // 3. Velocity impulses between fluid pairs (collisions), from the velocities before any impulse.
-    virtual void collide(Simulation<D>&, const StepContext&) {}
+    virtual bool collide(Simulation<D>&, const StepContext&) { return false; }
     // 4. Velocity impulses from the walls (wall functions), after the collisions have settled the pairs.
-    virtual void applyWallStress(Simulation<D>&, const StepContext&) {}
+    virtual bool applyWallStress(Simulation<D>&, const StepContext&) { return false; }
     // 5. Body forces into Simulation::priorAcceleration() (gravity, a frame's acceleration).
     virtual void addBodyForce(Simulation<D>&, const StepContext&) {}
     // 6. Viscous forces into the prior acceleration, from the velocities after every impulse.

@@ -31,7 +31,7 @@ public:
     std::string name() const override { return FreeSurface ? "freeSurfaceReinitialisation" : "densitySummation"; }
     std::string parameters() const override { return "every advection step"; }
 
-    void filterDensity(Simulation<D>& sim, const StepContext&) override {
+    bool filterDensity(Simulation<D>& sim, const StepContext&) override {
         if (!summation_) summation_.emplace(sim.setup());   // needs the spacing, known once the particles are read
         const SummationDensity<D>& summation = *summation_;
         auto& P = sim.mutableParticles();
@@ -50,6 +50,7 @@ public:
         });
         std::copy(next.begin(), next.end(), P.rho.begin());
         sim.updateFromDensity();
+        return true;
     }
 
 private:

@@ -31,7 +31,7 @@ public:
         return fmt::format("pairs closer than {} dx, restitution {}", distance_, restitution_);
     }
 
-    void collide(Simulation<D>& sim, const StepContext& step) override {
+    bool collide(Simulation<D>& sim, const StepContext& step) override {
         auto& P = sim.mutableParticles();
         const auto& ns = sim.neighbours();
         const double reach = distance_ * sim.setup().dx, dt = step.dt;
@@ -61,6 +61,7 @@ public:
         tbb::parallel_for(tbb::blocked_range<std::size_t>(0, P.nFluid), [&](const auto& range) {
             for (std::size_t i = range.begin(); i != range.end(); ++i) P.vel[i] += impulse_[i];
         });
+        return true;
     }
 
 private:

@@ -18,7 +18,7 @@ public:
     std::string name() const override { return "transportVelocityCorrection"; }
     std::string parameters() const override { return fmt::format("coefficient = {}", coefficient_); }
 
-    void shiftPositions(Simulation<D>& sim, const StepContext&) override {
+    bool shiftPositions(Simulation<D>& sim, const StepContext&) override {
         auto& P = sim.mutableParticles();
         const auto& ns = sim.neighbours();
         const auto& W = sim.kernel();
@@ -37,6 +37,7 @@ public:
         tbb::parallel_for(tbb::blocked_range<std::size_t>(0, P.nFluid), [&](const auto& range) {
             for (std::size_t i = range.begin(); i != range.end(); ++i) P.pos[i] -= shift_[i];
         });
+        return true;
     }
 
 private:

@@ -35,7 +35,7 @@ public:
                            fmt::join(names_, ", "));
     }
 
-    void applyWallStress(Simulation<D>& sim, const StepContext& step) override {
+    bool applyWallStress(Simulation<D>& sim, const StepContext& step) override {
         auto& P = sim.mutableParticles();
         const auto& ns = sim.neighbours();
         const auto& W = sim.kernel();
@@ -73,6 +73,7 @@ public:
                 P.vel[i] -= (dv / U) * along;
             }
         });
+        return true;
     }
 
 private:

@@ -5,6 +5,7 @@
 // that its sums, and the run, are the serial run's (to round-off where the compiler fused a multiply-add in one
 // form of a loop and not in the other; DESIGN.md section 8). Simulation calls it at the points of the step where
 // particles move between processes and where a pass reads fields that the owners have changed.
+#include "case/CaseFiles.hpp"
 #include "core/Particles.hpp"
 #include "neighbours/NeighbourSearch.hpp"
 #include "parallel/Communicator.hpp"
@@ -29,6 +30,14 @@ struct Traffic {
     double migratedBytes = 0;
 };
 
+// A process's work since the last migration, the measure of its load and speed: each fluid particle's load (its
+// row's pairs and one), how many pair passes walked those rows, and the seconds they took (0: none measured yet).
+struct Workload {
+    std::vector<float> load;
+    double passes = 0;
+    double seconds = 0;
+};
+
 template <int D> class Decomposition {
 public:
     virtual ~Decomposition() = default;
@@ -36,24 +45,26 @@ public:
     // From particles that every process holds alike (a case's start time): keeps this process's share.
     virtual void share(Particles<D>& particles) = 0;
     // Removes the ghosts; sends the particles that left this process's region to their owners and takes those that
-    // entered it. Repartitions instead when the load is out of balance by more than the tolerance: `load` is each
-    // fluid particle's share of the work (its row's pairs and one), or empty where no lists were built yet.
-    virtual void migrate(Particles<D>& particles, const std::vector<float>& load) = 0;
+    // entered it. Repartitions instead when the work is out of balance by more than the tolerance (`work.load` is
+    // empty where no lists were built yet).
+    virtual void migrate(Particles<D>& particles, const Workload& work) = 0;
     // Appends the ghosts: the particles of other processes within `reach` of this process's region.
     virtual void addGhosts(Particles<D>& particles, double reach) = 0;
     // Refreshes `fields` (GhostFields) of the ghosts from their owners.
     virtual void updateGhosts(Particles<D>& particles, unsigned fields) = 0;
     // Every process's own particles, fluid first, on the root; nothing elsewhere.
     virtual Particles<D> gather(const Particles<D>& particles) const = 0;
-    // How many times the partition was computed, and the load imbalance last measured (max over processes of the
-    // load / mean - 1).
+    // How the work is shared out, how many times the partition was computed, and the imbalance last measured
+    // (parallel/Balance.hpp).
+    virtual Balance balance() const = 0;
     virtual long partitions() const = 0;
     virtual double imbalance() const = 0;
     virtual Traffic traffic() const = 0;
 };
 
-// Recursive coordinate bisection by Zoltan, repartitioned when the imbalance passes `tolerance`. In builds with MPI.
+// Recursive coordinate bisection by Zoltan, balanced and repartitioned as `options` say. In builds with MPI.
 template <int D>
-std::unique_ptr<Decomposition<D>> makeDecomposition(const Communicator& world, const Box<D>& grid, double tolerance);
+std::unique_ptr<Decomposition<D>> makeDecomposition(const Communicator& world, const Box<D>& grid,
+                                                    const DecomposeParDict& options);
 
 } // namespace sluice

@@ -14,11 +14,14 @@ const char* missing = "-parallel: this build of Sluice has no MPI; install libop
 MpiSession::MpiSession(int&, char**&) { throw std::invalid_argument(missing); }
 MpiSession::~MpiSession() = default;
 
-template <int D> std::unique_ptr<Decomposition<D>> makeDecomposition(const Communicator&, const Box<D>&, double) {
+template <int D>
+std::unique_ptr<Decomposition<D>> makeDecomposition(const Communicator&, const Box<D>&, const DecomposeParDict&) {
     throw std::invalid_argument(missing);
 }
 
-template std::unique_ptr<Decomposition<2>> makeDecomposition<2>(const Communicator&, const Box<2>&, double);
-template std::unique_ptr<Decomposition<3>> makeDecomposition<3>(const Communicator&, const Box<3>&, double);
+template std::unique_ptr<Decomposition<2>> makeDecomposition<2>(const Communicator&, const Box<2>&,
+                                                                const DecomposeParDict&);
+template std::unique_ptr<Decomposition<3>> makeDecomposition<3>(const Communicator&, const Box<3>&,
+                                                                const DecomposeParDict&);
 
 } // namespace sluice

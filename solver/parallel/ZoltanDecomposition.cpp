@@ -4,6 +4,7 @@
 // whose halo is a thin shell (surface against volume), and a repartition from the kept cuts (RCB_REUSE) moves few
 // particles. Particles travel as their arrays' bytes, array by array, in messages between the processes that
 // exchange them only.
+#include "parallel/Balance.hpp"
 #include "parallel/Decomposition.hpp"
 
 #include <mpi.h>
@@ -159,8 +160,8 @@ template <int D> class ZoltanDecomposition final : public Decomposition<D> {
     static constexpr int ghostTag = 17, migrationTag = 18;
 
 public:
-    ZoltanDecomposition(const Communicator& world, const Box<D>& grid, double tolerance) :
-        world_(world), grid_(grid), tolerance_(tolerance) {
+    ZoltanDecomposition(const Communicator& world, const Box<D>& grid, const DecomposeParDict& options) :
+        world_(world), grid_(grid), balance_(options.balance), tolerance_(options.imbalanceTolerance) {
         float version = 0;
         if (Zoltan_Initialize(0, nullptr, &version) != ZOLTAN_OK) throw std::runtime_error("Zoltan_Initialize failed");
         zz_ = Zoltan_Create(MPI_COMM_WORLD);
@@ -176,6 +177,7 @@ public:
     ~ZoltanDecomposition() override { Zoltan_Destroy(&zz_); }
 
     const Communicator& communicator() const override { return world_; }
+    Balance balance() const override { return balance_; }
     long partitions() const override { return partitions_; }
     Traffic traffic() const override { return traffic_; }
     double imbalance() const override { return imbalance_; }
@@ -186,16 +188,16 @@ public:
         for (std::size_t i = r * n / s; i < (r + 1) * n / s; ++i) slice.push_back(static_cast<std::uint32_t>(i));
         select(P, slice);
         fluidFirst(P, P.size());
-        partition(P, {});
+        partition(P, {}, std::vector<double>(static_cast<std::size_t>(world_.size()), 1.0));
     }
 
-    void migrate(Particles<D>& P, const std::vector<float>& load) override {
+    void migrate(Particles<D>& P, const Workload& work) override {
         const auto start = Clock::now();
         P.resize(P.nOwned());
         P.nGhost = 0;
-        measureImbalance(P, load);
+        const std::vector<double> shares = measureImbalance(P, work);
         if (imbalance_ > tolerance_) {
-            partition(P, load);   // every particle to the owner of its new region
+            partition(P, work.load, shares);   // every particle to the owner of its new region
         } else {
             const int self = world_.rank();
             std::vector<int> destination(P.size(), self);
@@ -328,10 +330,15 @@ private:
         return in;
     }
 
-    // RCB over the particles held: a fluid particle weighs its load (1 without one), a wall particle nothing.
-    void partition(Particles<D>& P, const std::vector<float>& load) {
+    // RCB over the particles held, each process's part holding its share of the weight: a fluid particle weighs
+    // its load (1 without one), a wall particle nothing.
+    void partition(Particles<D>& P, const std::vector<float>& load, const std::vector<double>& shares) {
         held_ = &P;
         load_ = &load;
+        int part = world_.rank(), weight = 0;
+        float size = static_cast<float>(shares[static_cast<std::size_t>(part)]);
+        Zoltan_LB_Set_Part_Sizes(zz_, 1, -1, nullptr, nullptr, nullptr);   // the sizes set before are dropped
+        Zoltan_LB_Set_Part_Sizes(zz_, 1, 1, &part, &weight, &size);
         int changes = 0, gids = 0, lids = 0, imports = 0, exports = 0;
         ZOLTAN_ID_PTR importGlobal = nullptr, importLocal = nullptr, exportGlobal = nullptr, exportLocal = nullptr;
         int *importProcs = nullptr, *importParts = nullptr, *exportProcs = nullptr, *exportParts = nullptr;
@@ -353,11 +360,19 @@ private:
         send(P, destination);
     }
 
-    void measureImbalance(const Particles<D>& P, const std::vector<float>& load) {
+    // The imbalance of the present partition, and the share of the load each process should hold. The speed is a
+    // running measure over about the last ten advection steps, so that one slow step does not repartition.
+    std::vector<double> measureImbalance(const Particles<D>& P, const Workload& work) {
         double mine = static_cast<double>(P.nFluid);
-        if (!load.empty()) mine = std::accumulate(load.begin(), load.end(), 0.0);
-        const double mean = world_.sum(mine) / world_.size();
-        imbalance_ = mean > 0 ? world_.max(mine) / mean - 1.0 : 0.0;
+        if (!work.load.empty()) mine = std::accumulate(work.load.begin(), work.load.end(), 0.0);
+        constexpr double memory = 0.9;
+        walked_ = memory * walked_ + mine * work.passes;
+        walkSeconds_ = memory * walkSeconds_ + work.seconds;
+        const std::vector<double> both = world_.gatherAll({mine, walkSeconds_ > 0 ? walked_ / walkSeconds_ : 0.0});
+        std::vector<double> load, speed;
+        for (std::size_t r = 0; r < both.size(); r += 2) load.push_back(both[r]), speed.push_back(both[r + 1]);
+        imbalance_ = partitionImbalance(balance_, load, speed);
+        return loadShares(balance_, speed);
     }
 
     // Whether the box of half-width `reach` around x lies inside this process's region, and on a periodic axis
@@ -433,6 +448,7 @@ private:
 
     const Communicator& world_;
     Box<D> grid_;
+    Balance balance_;
     double tolerance_;
     Zoltan_Struct* zz_ = nullptr;
     Particles<D>* held_ = nullptr;   // what the callbacks read, during a partition
@@ -444,17 +460,21 @@ private:
     std::vector<int> ghostSources_;           // ghosts received per source, stored in that order
     long partitions_ = 0;
     double imbalance_ = 0;
+    double walked_ = 0, walkSeconds_ = 0;   // the load the pair passes walked and the seconds, running sums
     Traffic traffic_;
 };
 
 } // namespace
 
 template <int D>
-std::unique_ptr<Decomposition<D>> makeDecomposition(const Communicator& world, const Box<D>& grid, double tolerance) {
-    return std::make_unique<ZoltanDecomposition<D>>(world, grid, tolerance);
+std::unique_ptr<Decomposition<D>> makeDecomposition(const Communicator& world, const Box<D>& grid,
+                                                    const DecomposeParDict& options) {
+    return std::make_unique<ZoltanDecomposition<D>>(world, grid, options);
 }
 
-template std::unique_ptr<Decomposition<2>> makeDecomposition<2>(const Communicator&, const Box<2>&, double);
-template std::unique_ptr<Decomposition<3>> makeDecomposition<3>(const Communicator&, const Box<3>&, double);
+template std::unique_ptr<Decomposition<2>> makeDecomposition<2>(const Communicator&, const Box<2>&,
+                                                                const DecomposeParDict&);
+template std::unique_ptr<Decomposition<3>> makeDecomposition<3>(const Communicator&, const Box<3>&,
+                                                                const DecomposeParDict&);
 
 } // namespace sluice
