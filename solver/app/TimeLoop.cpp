@@ -111,26 +111,27 @@ template <int D> int TimeLoop<D>::run() {
     return 0;
 }
 
-// Every function records one snapshot of the solver's own state: the searches it needs are built once. A
-// decomposed run gathers on the root the particles in the regions the functions read, or all where one reads all.
+// Every function records one snapshot of the solver's own state: the searches it needs are built once, over
+// the regions the functions read where each names them. A decomposed run gathers on the root the particles in
+// those regions, or all where one reads all.
 template <int D> void TimeLoop<D>::record(double t, const std::vector<FunctionObject<D>*>& functions) {
     if (functions.empty()) return;
-    if (!world_) {
-        const Snapshot<D> state(t, sim_.particles(), sim_.kernel(), sim_.grid(), sim_.setup(), sim_.bodies());
-        for (auto* f : functions) f->record(state);
-        return;
-    }
     // The regions from the time and the bodies alone, alike on every process: a snapshot without particles.
     const Particles<D> none;
     const Snapshot<D> placed(t, none, sim_.kernel(), sim_.grid(), sim_.setup(), sim_.bodies());
-    std::vector<Region<D>> regions;
-    bool everything = false;
+    std::optional<std::vector<Region<D>>> regions = std::vector<Region<D>>{};
     for (auto* f : functions) {
         const auto reads = f->reads(placed);
-        everything = everything || !reads;
-        if (reads) regions.insert(regions.end(), reads->begin(), reads->end());
+        if (!reads) regions.reset();
+        if (!regions) break;
+        regions->insert(regions->end(), reads->begin(), reads->end());
     }
-    const Particles<D> all = sim_.decomposition()->gather(sim_.particles(), everything ? nullptr : &regions);
+    if (!world_) {
+        const Snapshot<D> state(t, sim_.particles(), sim_.kernel(), sim_.grid(), sim_.setup(), sim_.bodies(), regions);
+        for (auto* f : functions) f->record(state);
+        return;
+    }
+    const Particles<D> all = sim_.decomposition()->gather(sim_.particles(), regions ? &*regions : nullptr);
     if (!world_->root()) return;
     const Snapshot<D> gathered(t, all, sim_.kernel(), sim_.grid(), sim_.setup(), sim_.bodies());
     for (auto* f : functions) f->record(gathered);

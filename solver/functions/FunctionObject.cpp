@@ -11,9 +11,10 @@ namespace sluice {
 
 template <int D>
 Snapshot<D>::Snapshot(double time, const Particles<D>& particles, const Kernel& kernel, const Box<D>& grid,
-                      const CaseSetup& setup, const std::vector<RigidBodyState>& bodies) :
+                      const CaseSetup& setup, const std::vector<RigidBodyState>& bodies,
+                      std::optional<std::vector<Region<D>>> reads) :
     time_(time), particles_(particles), kernel_(kernel), grid_(grid), setup_(setup), bodies_(bodies),
-    eos_(setup.physics.equationsOfState()) {
+    eos_(setup.physics.equationsOfState()), reads_(std::move(reads)) {
     for (int k = 0; k < D; ++k) gravity_[k] = setup.physics.gravity[k];
 }
 
@@ -36,7 +37,8 @@ template <int D> const WallModel<D>& Snapshot<D>::walls() const {
 
 template <int D> const PointSearch<D>& Snapshot<D>::fluid() const {
     std::call_once(fluidBuilt_, [&] {
-        fluid_ = std::make_unique<PointSearch<D>>(grid_, kernel_.support(), particles_.pos, particles_.nFluid);
+        fluid_ = std::make_unique<PointSearch<D>>(grid_, kernel_.support(), particles_.pos, particles_.nFluid,
+                                                  reads_ ? &*reads_ : nullptr);
     });
     return *fluid_;
 }

@@ -29,8 +29,11 @@ namespace sluice {
 // The searches are built on first use and shared by every function sampling this snapshot.
 template <int D> class Snapshot {
 public:
+    // With `reads`, the regions that every function sampling the snapshot reads (FunctionObject::reads), the
+    // search of the fluid holds only the fluid in them.
     Snapshot(double time, const Particles<D>& particles, const Kernel& kernel, const Box<D>& grid,
-             const CaseSetup& setup, const std::vector<RigidBodyState>& bodies);
+             const CaseSetup& setup, const std::vector<RigidBodyState>& bodies,
+             std::optional<std::vector<Region<D>>> reads = std::nullopt);
 
     double time() const { return time_; }
     const Particles<D>& particles() const { return particles_; }
@@ -60,6 +63,7 @@ private:
     const std::vector<RigidBodyState>& bodies_;
     std::vector<EquationOfState> eos_;   // one per fluid
     Vec<D> gravity_;
+    std::optional<std::vector<Region<D>>> reads_;
     // Built once even when threads ask at the same time (a parallel loop over stations or grid nodes).
     mutable std::once_flag neighboursBuilt_, fluidBuilt_, wallsBuilt_;
     mutable std::unique_ptr<NeighbourSearch<D>> neighbours_;

@@ -15,8 +15,10 @@ namespace sluice {
 
 template <int D> class PointSearch {
 public:
-    // Bins particles [0, count) of `pos` (kept by reference: it must outlive the search).
-    PointSearch(const Box<D>& box, double cutoff, const std::vector<Vec<D>>& pos, std::size_t count) :
+    // Bins particles [0, count) of `pos` (kept by reference: it must outlive the search); with `within`, only
+    // those in one of its regions, which a function that names the regions it reads never queries beyond.
+    PointSearch(const Box<D>& box, double cutoff, const std::vector<Vec<D>>& pos, std::size_t count,
+                const std::vector<Region<D>>* within = nullptr) :
         box_(box), cutoff_(cutoff), pos_(pos) {
         std::size_t total = 1;
         for (int k = 0; k < D; ++k) {
@@ -25,18 +27,22 @@ public:
             cellSize_[k] = L / static_cast<double>(cells_[k]);
             total *= static_cast<std::size_t>(cells_[k]);
         }
-        std::vector<std::uint32_t> cell(count);
+        std::vector<std::uint32_t> member;
+        for (std::size_t j = 0; j < count; ++j)
+            if (!within || std::any_of(within->begin(), within->end(), [&](const Region<D>& r) { return r.holds(box, pos[j]); }))
+                member.push_back(static_cast<std::uint32_t>(j));
+        std::vector<std::uint32_t> cell(member.size());
         start_.assign(total + 1, 0);
-        for (std::size_t j = 0; j < count; ++j) {
+        for (std::size_t m = 0; m < member.size(); ++m) {
             std::int64_t c = 0;
-            for (int k = D - 1; k >= 0; --k) c = c * cells_[k] + index(k, pos[j][k]);
-            cell[j] = static_cast<std::uint32_t>(c);
-            ++start_[cell[j] + 1];
+            for (int k = D - 1; k >= 0; --k) c = c * cells_[k] + index(k, pos[member[m]][k]);
+            cell[m] = static_cast<std::uint32_t>(c);
+            ++start_[cell[m] + 1];
         }
         for (std::size_t c = 1; c < start_.size(); ++c) start_[c] += start_[c - 1];
-        order_.resize(count);
+        order_.resize(member.size());
         std::vector<std::uint32_t> cursor(start_.begin(), start_.end() - 1);
-        for (std::size_t j = 0; j < count; ++j) order_[cursor[cell[j]]++] = static_cast<std::uint32_t>(j);
+        for (std::size_t m = 0; m < member.size(); ++m) order_[cursor[cell[m]]++] = member[m];
     }
 
     double cutoff() const { return cutoff_; }

@@ -239,8 +239,8 @@ Particles<2> keepOnly(const Particles<2>& P, const std::function<bool(std::size_
 }
 
 // A decomposed run gathers for probes, wallPressure and waterHeight only the particles in the regions they read, in
-// their order: a sample of those alone gives the numbers of a sample of the whole state (the same terms in the same
-// order), from a small part of it. What makes a region too small show: a field that varies along the wall and
+// their order, and a serial run's snapshot searches only those: a sample of those alone gives the numbers of a
+// sample of the whole state (the same terms in the same order), from a small part of it. What makes a region too small show: a field that varies along the wall and
 // across the probes' reach, a water surface that is higher away from the gauges (a scan from the highest fluid
 // anywhere would start elsewhere), probes on a moving wall (the region must be where the wall has carried them). A
 // function that reads the whole state says so.
@@ -270,6 +270,7 @@ TEST_F(Functions, PointFunctionsNeedOnlyTheRegionsTheyRead) {
         const Dict entry = Dict::parse(yaml, "system/controlDict");
         auto fromWhole = makeFunction<2>(entry, {"whole", dir_, "0", &setup_});
         auto fromRegions = makeFunction<2>(entry, {"regions", dir_, "0", &setup_});
+        auto fromSearch = makeFunction<2>(entry, {"search", dir_, "0", &setup_});
         const auto regions = fromRegions->reads(whole);
         ASSERT_TRUE(regions) << yaml;
         const Particles<2> near = keepOnly(P, [&](std::size_t i) {
@@ -278,9 +279,11 @@ TEST_F(Functions, PointFunctionsNeedOnlyTheRegionsTheyRead) {
         EXPECT_LT(near.size(), P.size() / 4) << yaml;
         fromWhole->execute(whole);
         fromRegions->execute(Snapshot<2>(0.5, near, kernel, grid, setup_, noBodies));
+        fromSearch->execute(Snapshot<2>(0.5, P, kernel, grid, setup_, noBodies, regions));   // what a serial run hands
         const auto a = lastRow("whole", file), b = lastRow("regions", file);
         ASSERT_GT(a.size(), 1u) << yaml;
         EXPECT_EQ(a, b) << yaml;
+        EXPECT_EQ(a, lastRow("search", file)) << yaml;
         fs::remove_all(dir_ / "postProcessing");
     }
     EXPECT_FALSE(makeFunction<2>(Dict::parse("{ type: energy, interval: 0.1 }", "system/controlDict"),
