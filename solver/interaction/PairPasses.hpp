@@ -28,8 +28,8 @@ template <int D, class Fluids = FluidStates> struct PairInputs {
     Vec<D> gravity = Vec<D>::Zero();        // for the hydrostatic part of the continuity's pressure difference
 };
 
-// A pair's geometry as plain numbers, the form the fluid-neighbour loops read: a loop over these compiles to
-// plain loads and arithmetic (GCC can vectorise it), one that copies an Eigen vector per pair does not.
+// A pair's geometry as plain numbers, the form the fluid-neighbour loops read: GCC vectorises a loop over
+// these, and not one that copies an Eigen vector per pair.
 template <int D> struct PairNumbers {
     double e[D];
     double r, dW;
@@ -105,16 +105,16 @@ inline Vec<D> momentum(const PairInputs<D, Fluids>& in, const Scheme& scheme, co
     const std::uint32_t* list = ns.neighbours();
     const Vec<D> vi = P.vel[i];
     const PairState L{P.rho[i], P.p[i], in.eos.of(i).soundSpeed(P.rho[i])};
-    // The fluid neighbours, in plain numbers with a sum per component, in row order: the order of the sum is
-    // fixed per particle whatever the thread count. The loop is scalar, which measured fastest here (DESIGN.md
-    // section 9); an omp simd reduction that does not vectorise costs its lanes' arrays at every row.
+    // The fluid neighbours, in plain numbers with a sum per component, vectorised: the order of the sum is fixed
+    // per particle whatever the thread count.
     const double *vel = P.vel.data()->data(), *rho = P.rho.data(), *p = P.p.data(), *volume = in.volume;
     const std::size_t fluidEnd = ns.wallBegin(i);
-    // Local copies: their members are then known not to change in the loop, so they stay in registers.
+    // Local copies: their members are then known not to change in the loop, which the vectoriser needs.
     const Geometry geo = geometry;
     const Scheme sch = scheme;
     Vec<D> sum = withSoundSpeed(in.eos, [&](const auto& soundSpeed) {
         double s0 = 0, s1 = 0, s2 = 0;
+#pragma omp simd reduction(+ : s0, s1, s2)
         for (std::size_t k = ns.rowBegin(i); k < fluidEnd; ++k) {
             const std::uint32_t j = list[k];
             const PairNumbers<D> g = geo.numbers(i, k, j);
@@ -156,12 +156,12 @@ inline double continuityPass(const PairInputs<D, Fluids>& in, const Scheme& sche
     const Vec<D> vi = P.vel[i];
     const EquationOfState& eosI = in.eos.of(i);
     const PairState L{P.rho[i], P.p[i], eosI.soundSpeed(P.rho[i])};
-    double B[D][D] = {};   // B_i, in plain numbers for the loop over the row
+    double B[D][D] = {};   // B_i, in plain numbers for the vectorised loop
     if constexpr (Corrected)
         for (int a = 0; a < D; ++a)
             for (int b = 0; b < D; ++b) B[a][b] = in.correction[i](a, b);
     // The pair's term: J, or with B_i, v_ij . B e + (J - (U_L - U_R)) e . B e. Arguments by value: an array
-    // passed by reference would keep the pair's numbers in memory rather than in registers.
+    // passed by reference would keep the pair's numbers in memory, and the loop would not vectorise.
     auto term = [&](const PairNumbers<D> g, const auto& vj, double UL, double UR, double J) {
         if constexpr (Corrected) {
             double vBe = 0, eBe = 0;
@@ -175,7 +175,7 @@ inline double continuityPass(const PairInputs<D, Fluids>& in, const Scheme& sche
             return J;
         }
     };
-    // The fluid neighbours, in row order as in the momentum pass.
+    // The fluid neighbours, vectorised as in the momentum pass.
     const double *vel = P.vel.data()->data(), *rho = P.rho.data(), *p = P.p.data(), *volume = in.volume;
     const std::size_t fluidEnd = ns.wallBegin(i);
     const Geometry geo = geometry;
@@ -184,6 +184,7 @@ inline double continuityPass(const PairInputs<D, Fluids>& in, const Scheme& sche
     for (int d = 0; d < D; ++d) rho0g[d] = eosI.rho0() * in.gravity[d];
     double sum = withSoundSpeed(in.eos, [&](const auto& soundSpeed) {
         double s = 0;
+#pragma omp simd reduction(+ : s)
         for (std::size_t k = ns.rowBegin(i); k < fluidEnd; ++k) {
             const std::uint32_t j = list[k];
             const PairNumbers<D> g = geo.numbers(i, k, j);
