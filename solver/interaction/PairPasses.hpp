@@ -28,8 +28,8 @@ template <int D, class Fluids = FluidStates> struct PairInputs {
     Vec<D> gravity = Vec<D>::Zero();        // for the hydrostatic part of the continuity's pressure difference
 };
 
-// A pair's geometry as plain numbers, the form the fluid-neighbour loops read: GCC vectorises a loop over
-// these, and not one that copies an Eigen vector per pair.
+// A pair's geometry as plain numbers, the form the fluid-neighbour loops read: a loop over these compiles to
+// plain loads and arithmetic, which GCC can vectorise, and one that copies an Eigen vector per pair does not.
 template <int D> struct PairNumbers {
     double e[D];
     double r, dW;
@@ -105,8 +105,9 @@ inline Vec<D> momentum(const PairInputs<D, Fluids>& in, const Scheme& scheme, co
     const std::uint32_t* list = ns.neighbours();
     const Vec<D> vi = P.vel[i];
     const PairState L{P.rho[i], P.p[i], in.eos.of(i).soundSpeed(P.rho[i])};
-    // The fluid neighbours, in plain numbers with a sum per component, vectorised: the order of the sum is fixed
-    // per particle whatever the thread count.
+    // The fluid neighbours, in plain numbers with a sum per component: the order of the sum is fixed per particle
+    // whatever the thread count. GCC keeps the loop scalar (the vector forms measured slower, DESIGN.md section 9);
+    // the omp simd reduction stays, as its scalar code is a tenth shorter (callgrind).
     const double *vel = P.vel.data()->data(), *rho = P.rho.data(), *p = P.p.data(), *volume = in.volume;
     const std::size_t fluidEnd = ns.wallBegin(i);
     // Local copies: their members are then known not to change in the loop, which the vectoriser needs.
@@ -175,7 +176,7 @@ inline double continuityPass(const PairInputs<D, Fluids>& in, const Scheme& sche
             return J;
         }
     };
-    // The fluid neighbours, vectorised as in the momentum pass.
+    // The fluid neighbours, as in the momentum pass.
     const double *vel = P.vel.data()->data(), *rho = P.rho.data(), *p = P.p.data(), *volume = in.volume;
     const std::size_t fluidEnd = ns.wallBegin(i);
     const Geometry geo = geometry;
