@@ -122,8 +122,10 @@ template <int D> void TimeLoop<D>::record(double t, const std::vector<FunctionOb
     std::optional<std::vector<Region<D>>> regions = std::vector<Region<D>>{};
     for (auto* f : functions) {
         const auto reads = f->reads(placed);
-        if (!reads) regions.reset();
-        if (!regions) break;
+        if (!reads) {
+            regions.reset();
+            break;
+        }
         regions->insert(regions->end(), reads->begin(), reads->end());
     }
     if (!world_) {

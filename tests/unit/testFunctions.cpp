@@ -240,10 +240,10 @@ Particles<2> keepOnly(const Particles<2>& P, const std::function<bool(std::size_
 
 // A decomposed run gathers for probes, wallPressure and waterHeight only the particles in the regions they read, in
 // their order, and a serial run's snapshot searches only those: a sample of those alone gives the numbers of a
-// sample of the whole state (the same terms in the same order), from a small part of it. What makes a region too small show: a field that varies along the wall and
-// across the probes' reach, a water surface that is higher away from the gauges (a scan from the highest fluid
-// anywhere would start elsewhere), probes on a moving wall (the region must be where the wall has carried them). A
-// function that reads the whole state says so.
+// sample of the whole state (the same terms in the same order), from a small part of it. What makes a region too
+// small show: a field that varies along the wall and across the probes' reach, a water surface that is higher away
+// from the gauges (a scan from the highest fluid anywhere would start elsewhere), probes on a moving wall (the
+// region must be where the wall has carried them). A function that reads the whole state says so.
 TEST_F(Functions, PointFunctionsNeedOnlyTheRegionsTheyRead) {
     setup_.physics.walls[2].moving = true;
     setup_.physicsDict = Dict::parse("walls: { right: { motion: { type: linear, velocity: [0, -0.2] } } }",
