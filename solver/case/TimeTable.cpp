@@ -68,9 +68,10 @@ TimeTable readTimeTable(std::istream& in, const std::string& file, const std::st
 TimeTable readTimeTable(const Dict& d, const std::string& key, const std::filesystem::path& caseDir,
                         const std::string& columns, std::size_t numbers) {
     const auto file = d.get<std::string>(key);
-    std::ifstream in(caseDir / file);
+    const std::filesystem::path path = caseDir / file;
+    std::ifstream in(path);
     std::error_code unreadable;
-    if (!std::filesystem::is_regular_file(caseDir / file, unreadable) || !in)
+    if (!std::filesystem::is_regular_file(path, unreadable) || !in)
         d.fail(key, fmt::format("cannot read the table '{}'", file));
     return readTimeTable(in, file, columns, numbers);
 }

@@ -379,12 +379,11 @@ inline std::vector<Peak> experimentPeaks() {
 struct Impact {
     double time, peak, mean20ms;   // s, mbar (the raw peak), mbar (the highest 20 ms mean)
 };
-// Sensor 1's pressure (mbar) against time, from a run's probes or transducer (`function`, above); a dry sensor
-// (no fluid in reach) reads 0.
-inline std::vector<std::pair<double, double>> sensor(const std::filesystem::path& caseDir,
-                                                     const std::string& function = "sensor1") {
+// Sensor 1's pressure (mbar) against time, from the CSV `file` of a run's function `function` (above); a dry
+// sensor (no fluid in reach) reads 0.
+inline std::vector<std::pair<double, double>> sensor(const std::filesystem::path& caseDir, const std::string& function,
+                                                     const std::string& file) {
     std::vector<std::pair<double, double>> out;
-    const std::string file = function == "sensor1" ? "probes.csv" : "wallPressure.csv";
     for (const auto& r : readCsv(caseDir / "postProcessing" / function / "0" / file))
         out.emplace_back(r[0], std::isnan(r[1]) ? 0.0 : r[1] / 100);
     return out;

@@ -463,7 +463,8 @@ void sphericSloshing(Report& report, bool full) {
         c.set("system/controlDict", "writeInterval", "9");
         c.generate<2>();
         if (!ran(report, c, name, frame, peakWhy)) return;
-        const auto p = sl::sensor(c.dir()), face = sl::sensor(c.dir(), "sensor1face");
+        const auto p = sl::sensor(c.dir(), "sensor1", "probes.csv");
+        const auto face = sl::sensor(c.dir(), "sensor1face", "wallPressure.csv");
         auto write = [&](const std::string& file, const std::string& what, const std::string& title,
                          const std::vector<std::pair<double, double>>& signal) {
             std::ofstream csv(dir / file);
