@@ -118,10 +118,11 @@ inline Vec<D> momentum(const PairInputs<D, Fluids>& in, const Scheme& scheme, co
 #pragma omp simd reduction(+ : s0, s1, s2)
         for (std::size_t k = ns.rowBegin(i); k < fluidEnd; ++k) {
             const std::uint32_t j = list[k];
+            const double* vj = vel + D * std::size_t(j);   // a 32-bit D j would not fold into the address
             const PairNumbers<D> g = geo.numbers(i, k, j);
             const PairState R{rho[j], p[j], soundSpeed(j, rho[j])};
             double UL = 0, UR = 0;
-            for (int d = 0; d < D; ++d) UL += vi[d] * g.e[d], UR += vel[D * j + d] * g.e[d];
+            for (int d = 0; d < D; ++d) UL += vi[d] * g.e[d], UR += vj[d] * g.e[d];
             const double f = volume[j] * sch.P(L, R, UL, UR, g.r) * g.dW;
             s0 += f * g.e[0];
             s1 += f * g.e[1];
@@ -191,7 +192,7 @@ inline double continuityPass(const PairInputs<D, Fluids>& in, const Scheme& sche
             const PairNumbers<D> g = geo.numbers(i, k, j);
             double UL = 0, UR = 0, hydrostatic = 0, vj[D];
             for (int d = 0; d < D; ++d) {
-                vj[d] = vel[D * j + d];
+                vj[d] = vel[D * std::size_t(j) + d];
                 UL += vi[d] * g.e[d], UR += vj[d] * g.e[d], hydrostatic += rho0g[d] * g.e[d];
             }
             const PairState R{rho[j], p[j] - hydrostatic * g.r, soundSpeed(j, rho[j])};

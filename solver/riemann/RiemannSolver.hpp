@@ -4,23 +4,32 @@
 // pairs; beta = c is the plain acoustic solver.
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
 
 namespace sluice {
 
-struct RiemannSolver {
-    double eta = 3.0;
-    bool limited = true;
+class RiemannSolver {
+public:
+    RiemannSolver(double eta = 3.0, bool limited = true) :
+        halfEta_(0.5 * eta), floor_(limited ? 0.0 : std::numeric_limits<double>::infinity()) {}
+
+    // beta = min(eta max(jump, 0), c) limited, c plain, as one expression: the plain solver's floor lies above any
+    // c, and eta max(x, 0) = eta/2 (x + |x|) exactly. The pair loops then test no flag and blend nothing.
+    double beta(double jump, double cBar) const { return std::min(halfEta_ * (jump + std::fabs(jump)) + floor_, cBar); }
 
     double pStar(double pL, double pR, double UL, double UR, double rhoBar, double cBar) const {
         const double jump = UL - UR;    // > 0: the particles approach each other
-        const double beta = limited ? std::min(eta * std::max(jump, 0.0), cBar) : cBar;
-        return 0.5 * (pL + pR) + 0.5 * rhoBar * beta * jump;
+        return 0.5 * (pL + pR) + 0.5 * rhoBar * beta(jump, cBar) * jump;
     }
 
     // U*, the interface velocity along e_ij; it is never limited.
     static double UStar(double pL, double pR, double UL, double UR, double rhoBar, double cBar) {
         return 0.5 * (UL + UR) + 0.5 * (pL - pR) / (rhoBar * cBar);
     }
+
+private:
+    double halfEta_, floor_;
 };
 
 } // namespace sluice
