@@ -259,22 +259,23 @@ void buchner(Report& report, bool full) {
     const fs::path dir = report.dir("buchnerP1");
     const int n = full ? 120 : 40;   // H/dx
     // After the impact the flow breaks up chaotically: round-off alone moves the quasi-static level by about
-    // 1 % either way. The rows hold the mean of five runs that differ only in the particles' order in memory
-    // (sortEvery, the tutorial's 50 first), hence in the order of their sums.
-    const std::vector<int> sortings = {50, 40, 45, 55, 60};
+    // 1 % either way. The rows hold the mean of five runs whose gravity differs by k 1e-9 relative (k = 0-4, the
+    // tutorial's first): the same case to nine digits, and every rounding of the run different. (The particles'
+    // order in memory no longer varies them: a row sums in an order the particles decide.)
+    const std::vector<int> perturbations = {0, 1, 2, 3, 4};
     bu::Series series;   // the tutorial's run, for the CSV and the plot
     bu::Features sim{0, 0, 0, 0}, sensor{0, 0, 0, 0};
     double lowest = INFINITY, highest = -INFINITY;
-    for (const int sortEvery : sortings) {
-        cases::TestCase c("damBreak2D", fmt::format("buchner{}", sortEvery));
+    for (const int k : perturbations) {
+        cases::TestCase c("damBreak2D", fmt::format("buchner{}", k));
         bu::setUp(c, n, full ? 7.0 : 6.5);
-        c.set("system/sphSchemes", "sortEvery", std::to_string(sortEvery));
+        c.set("constant/physicalProperties", "gravity", fmt::format("[0, {:.12g}]", -bu::g * (1 + 1e-9 * k)));
         c.generate<2>();
-        if (!ran(report, c, name, fmt::format("H/dx = {}, sortEvery {}", n, sortEvery))) return;
+        if (!ran(report, c, name, fmt::format("H/dx = {}, gravity perturbed by {}e-9", n, k))) return;
         const bu::Series run = bu::simulated(c);
         if (series.T.empty()) series = run;
         const bu::Features f = bu::features(run), t = bu::features(bu::simulated(c, "P1sensor"));
-        const double w = 1.0 / static_cast<double>(sortings.size());
+        const double w = 1.0 / static_cast<double>(perturbations.size());
         sim = {sim.impact + w * f.impact, sim.firstPeak + w * f.firstPeak, sim.quasiStatic + w * f.quasiStatic,
                sim.secondPeak + w * f.secondPeak};
         sensor = {0, sensor.firstPeak + w * t.firstPeak, sensor.quasiStatic + w * t.quasiStatic, 0};
@@ -282,7 +283,7 @@ void buchner(Report& report, bool full) {
     }
     std::ofstream csv(dir / "P1.csv");
     fmt::print(csv, "# P1 at (5.366H, 0.2H): Shepard kernel average over the fluid within 2h (h = 1.3 dx), sampled "
-                    "at 1 kHz; H/dx = {}; the tutorial's run (sortEvery 50) of the five\nT,p_over_rhogH\n", n);
+                    "at 1 kHz; H/dx = {}; the tutorial's run (gravity unperturbed) of the five\nT,p_over_rhogH\n", n);
     for (std::size_t k = 0; k < series.T.size(); ++k) fmt::print(csv, "{:.6g},{:.6g}\n", series.T[k], series.p[k]);
     for (const std::string& digitisation : bu::digitisations) {
         const bu::Features ref = bu::features(bu::measured(digitisation));
