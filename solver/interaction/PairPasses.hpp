@@ -29,7 +29,7 @@ template <int D, class Fluids = FluidStates> struct PairInputs {
 };
 
 // A pair's geometry as plain numbers, the form the fluid-neighbour loops read: a loop over these compiles to
-// plain loads and arithmetic, which GCC can vectorise, and one that copies an Eigen vector per pair does not.
+// plain loads and arithmetic (GCC can vectorise it), one that copies an Eigen vector per pair does not.
 template <int D> struct PairNumbers {
     double e[D];
     double r, dW;
@@ -110,7 +110,7 @@ inline Vec<D> momentum(const PairInputs<D, Fluids>& in, const Scheme& scheme, co
     // the omp simd reduction stays, as its scalar code is a tenth shorter (callgrind).
     const double *vel = P.vel.data()->data(), *rho = P.rho.data(), *p = P.p.data(), *volume = in.volume;
     const std::size_t fluidEnd = ns.wallBegin(i);
-    // Local copies: their members are then known not to change in the loop, which the vectoriser needs.
+    // Local copies: their members are then known not to change in the loop, so they stay in registers.
     const Geometry geo = geometry;
     const Scheme sch = scheme;
     Vec<D> sum = withSoundSpeed(in.eos, [&](const auto& soundSpeed) {
@@ -158,12 +158,12 @@ inline double continuityPass(const PairInputs<D, Fluids>& in, const Scheme& sche
     const Vec<D> vi = P.vel[i];
     const EquationOfState& eosI = in.eos.of(i);
     const PairState L{P.rho[i], P.p[i], eosI.soundSpeed(P.rho[i])};
-    double B[D][D] = {};   // B_i, in plain numbers for the vectorised loop
+    double B[D][D] = {};   // B_i, in plain numbers for the loop over the row
     if constexpr (Corrected)
         for (int a = 0; a < D; ++a)
             for (int b = 0; b < D; ++b) B[a][b] = in.correction[i](a, b);
     // The pair's term: J, or with B_i, v_ij . B e + (J - (U_L - U_R)) e . B e. Arguments by value: an array
-    // passed by reference would keep the pair's numbers in memory, and the loop would not vectorise.
+    // passed by reference would keep the pair's numbers in memory rather than in registers.
     auto term = [&](const PairNumbers<D> g, const auto& vj, double UL, double UR, double J) {
         if constexpr (Corrected) {
             double vBe = 0, eBe = 0;
@@ -189,12 +189,11 @@ inline double continuityPass(const PairInputs<D, Fluids>& in, const Scheme& sche
 #pragma omp simd reduction(+ : s)
         for (std::size_t k = ns.rowBegin(i); k < fluidEnd; ++k) {
             const std::uint32_t j = list[k];
+            const double* vj = vel + D * std::size_t(j);
             const PairNumbers<D> g = geo.numbers(i, k, j);
-            double UL = 0, UR = 0, hydrostatic = 0, vj[D];
-            for (int d = 0; d < D; ++d) {
-                vj[d] = vel[D * std::size_t(j) + d];
+            double UL = 0, UR = 0, hydrostatic = 0;
+            for (int d = 0; d < D; ++d)
                 UL += vi[d] * g.e[d], UR += vj[d] * g.e[d], hydrostatic += rho0g[d] * g.e[d];
-            }
             const PairState R{rho[j], p[j] - hydrostatic * g.r, soundSpeed(j, rho[j])};
             s += volume[j] * term(g, vj, UL, UR, sch.J(L, R, UL, UR)) * g.dW;
         }
