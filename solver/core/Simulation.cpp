@@ -1,14 +1,11 @@
 #include "core/Simulation.hpp"
 
 #include "case/CaseError.hpp"
+#include "core/ParallelLoops.hpp"
 #include "core/Storage.hpp"
 
 #include <Eigen/LU>
 #include <fmt/format.h>
-
-#include <tbb/blocked_range.h>
-#include <tbb/parallel_for.h>
-#include <tbb/parallel_reduce.h>
 
 #include <algorithm>
 #include <chrono>
@@ -18,34 +15,22 @@ namespace sluice {
 
 namespace {
 
-template <class F> void forEach(std::size_t n, F&& f) {
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n), [&](const auto& r) {
-        for (std::size_t i = r.begin(); i != r.end(); ++i) f(i);
-    });
-}
-
 // max over i of f(i), together with whether every value was finite (NaN compares false, so it is caught here).
 template <class F> std::pair<double, bool> maxOf(std::size_t n, F&& f) {
-    return tbb::parallel_reduce(
-        tbb::blocked_range<std::size_t>(0, n), std::pair<double, bool>{0.0, true},
-        [&](const auto& r, std::pair<double, bool> acc) {
-            for (std::size_t i = r.begin(); i != r.end(); ++i) {
-                const double v = f(i);
-                if (!std::isfinite(v)) acc.second = false;
-                else acc.first = std::max(acc.first, v);
-            }
+    return parallelReduce(
+        n, std::pair<double, bool>{0.0, true},
+        [&](std::size_t i, std::pair<double, bool> acc) {
+            const double v = f(i);
+            if (!std::isfinite(v)) acc.second = false;
+            else acc.first = std::max(acc.first, v);
             return acc;
         },
         [](auto a, auto b) { return std::pair<double, bool>{std::max(a.first, b.first), a.second && b.second}; });
 }
 
 template <class F> double minOf(std::size_t n, F&& f) {
-    return tbb::parallel_reduce(
-        tbb::blocked_range<std::size_t>(0, n), std::numeric_limits<double>::infinity(),
-        [&](const auto& r, double acc) {
-            for (std::size_t i = r.begin(); i != r.end(); ++i) acc = std::min(acc, f(i));
-            return acc;
-        },
+    return parallelReduce(
+        n, std::numeric_limits<double>::infinity(), [&](std::size_t i, double acc) { return std::min(acc, f(i)); },
         [](double a, double b) { return std::min(a, b); });
 }
 
@@ -132,23 +117,21 @@ Simulation<D>::Simulation(const CaseSetup& setup, Particles<D> particles, const 
 
 template <int D> template <class Update> void Simulation<D>::watch(const Update& update) {
     const auto& P = particles_;
-    const Watch w = tbb::parallel_reduce(
-        tbb::blocked_range<std::size_t>(0, P.nFluid), Watch{},
-        [&](const auto& r, Watch acc) {
-            for (std::size_t i = r.begin(); i != r.end(); ++i) {
-                update(i);
-                const double speed = P.vel[i].norm(), error = std::abs(P.rho[i] / eosOf(i).rho0() - 1.0);
-                if (!std::isfinite(speed) || !std::isfinite(error)) {   // NaN compares false below: caught here
-                    acc.firstNonFinite = std::min(acc.firstNonFinite, i);
-                    continue;
-                }
-                acc.maxSpeed = std::max(acc.maxSpeed, speed);
-                if (error > acc.densityError) acc.densityError = error, acc.densityWorst = i;
-                bool inside = true;
-                for (int k = 0; k < D; ++k)
-                    inside = inside && (grid_.periodic[k] || (P.pos[i][k] >= grid_.lo[k] && P.pos[i][k] <= grid_.hi[k]));
-                if (!inside) acc.firstEscaped = std::min(acc.firstEscaped, i), ++acc.escaped;
+    const Watch w = parallelReduce(
+        P.nFluid, Watch{},
+        [&](std::size_t i, Watch acc) {
+            update(i);
+            const double speed = P.vel[i].norm(), error = std::abs(P.rho[i] / eosOf(i).rho0() - 1.0);
+            if (!std::isfinite(speed) || !std::isfinite(error)) {   // NaN compares false below: caught here
+                acc.firstNonFinite = std::min(acc.firstNonFinite, i);
+                return acc;
             }
+            acc.maxSpeed = std::max(acc.maxSpeed, speed);
+            if (error > acc.densityError) acc.densityError = error, acc.densityWorst = i;
+            bool inside = true;
+            for (int k = 0; k < D; ++k)
+                inside = inside && (grid_.periodic[k] || (P.pos[i][k] >= grid_.lo[k] && P.pos[i][k] <= grid_.hi[k]));
+            if (!inside) acc.firstEscaped = std::min(acc.firstEscaped, i), ++acc.escaped;
             return acc;
         },
         Watch::join);
@@ -175,7 +158,7 @@ template <int D> template <class Update> void Simulation<D>::watch(const Update&
 template <int D> void Simulation<D>::updateFromDensity() {
     auto& P = particles_;
     volume_.resize(P.size());
-    forEach(P.size(), [&](std::size_t i) {
+    parallelFor(P.size(), [&](std::size_t i) {
         if (i < P.nFluid) P.p[i] = eosOf(i).pressure(P.rho[i]);
         volume_[i] = P.mass[i] / P.rho[i];
     });
@@ -223,13 +206,13 @@ template <int D> void Simulation<D>::refreshNeighbours() {
     for (int k = 0; k < D; ++k)
         if (grid_.periodic[k]) {
             const double lo = grid_.lo[k], L = grid_.hi[k] - grid_.lo[k];
-            forEach(P.nFluid, [&](std::size_t i) { P.pos[i][k] = lo + std::fmod(std::fmod(P.pos[i][k] - lo, L) + L, L); });
+            parallelFor(P.nFluid, [&](std::size_t i) { P.pos[i][k] = lo + std::fmod(std::fmod(P.pos[i][k] - lo, L) + L, L); });
         }
     if (decomposition_) {
         // A fluid particle's load: the pairs of its row, which the passes walk, and its own update.
         if (neighbours_.rows() == P.nFluid) {
             work_.load.resize(P.nFluid);
-            forEach(P.nFluid, [&](std::size_t i) {
+            parallelFor(P.nFluid, [&](std::size_t i) {
                 work_.load[i] = static_cast<float>(neighbours_.rowEnd(i) - neighbours_.rowBegin(i) + 1);
             });
         }
@@ -247,7 +230,7 @@ template <int D> void Simulation<D>::buildNeighbourLists() {
     neighbours_.build(P);
     if (bodies_.empty()) return;
     std::vector<std::uint8_t> near(P.nFluid, 0);
-    forEach(P.nFluid, [&](std::size_t i) {
+    parallelFor(P.nFluid, [&](std::size_t i) {
         neighbours_.forEachNeighbour(i, P.pos, Row::walls, [&](const Neighbour<D>& n) {
             near[i] = near[i] || bodyOfWall_[static_cast<std::size_t>(P.material[n.j])] >= 0;
         });
@@ -268,7 +251,7 @@ void Simulation<D>::takeBodyLoads(const PairInputs<D, Fluids>& in, const Scheme&
     const std::uint32_t* list = ns.neighbours();
     const std::size_t nBodies = bodies_.size();
     nearLoads_.assign(nearBodies_.size() * nBodies, BodyLoad{});
-    forEach(nearBodies_.size(), [&](std::size_t q) {
+    parallelFor(nearBodies_.size(), [&](std::size_t q) {
         const std::size_t i = nearBodies_[q];
         const PairState L{P.rho[i], P.p[i], in.eos.of(i).soundSpeed(P.rho[i])};
         for (std::size_t k = ns.wallBegin(i), end = ns.rowEnd(i); k < end; ++k) {
@@ -318,7 +301,7 @@ template <int D> void Simulation<D>::computeDivergenceCorrection() {
     const auto& P = particles_;
     const auto& ns = neighbours_;
     correction_.resize(P.nFluid);
-    forEach(P.nFluid, [&](std::size_t i) {
+    parallelFor(P.nFluid, [&](std::size_t i) {
         Eigen::Matrix<double, D, D> M = Eigen::Matrix<double, D, D>::Zero();
         ns.forEachNeighbour(i, P.pos, Row::all, [&](const Neighbour<D>& n) {
             const auto g = pairGeometry(n.d, kernel_);
@@ -396,7 +379,7 @@ template <int D> void Simulation<D>::advance(double tStop, const std::function<v
     stage(&Effect<D>::applyWallStress, ghostVelocities);
     freezeGeometry();
     accPrior_.resize(particles_.nFluid);
-    forEach(particles_.nFluid, [&](std::size_t i) { accPrior_[i].setZero(); });
+    parallelFor(particles_.nFluid, [&](std::size_t i) { accPrior_[i].setZero(); });
     hydrostaticGravity_ = gravity_;
     for (auto& e : effects_) e->addBodyForce(*this, step);
     for (auto& e : effects_) e->addViscousForce(*this, step);
@@ -438,7 +421,7 @@ void Simulation<D>::acousticStep(double dt, const Geometry& geometry, const Flui
     const PairInputs<D, Fluids> in{P, volume_.data(), accPrior_.data(), neighbours_, fluids, walls,
                                    setup_.schemes.divergenceCorrection ? correction_.data() : nullptr, hydrostaticGravity_};
 
-    forEach(n, [&](std::size_t i) {
+    parallelFor(n, [&](std::size_t i) {
         P.rho[i] += 0.5 * dt * P.drho[i];
         P.p[i] = fluids.of(i).pressure(P.rho[i]);
         volume_[i] = P.mass[i] / P.rho[i];
@@ -448,17 +431,17 @@ void Simulation<D>::acousticStep(double dt, const Geometry& geometry, const Flui
     const unsigned moving = setup_.schemes.geometry == GeometryMode::updated ? ghostPositions : 0u;
     if (decomposition_) updateGhosts(ghostDensities | moving);
     auto passes = [&](const auto& scheme) {
-        pairPass([&] { forEach(n, [&](std::size_t i) { P.acc[i] = momentum(in, scheme, geometry, i); }); });
+        pairPass([&] { parallelFor(n, [&](std::size_t i) { P.acc[i] = momentum(in, scheme, geometry, i); }); });
         if (!bodies_.empty()) {
             takeBodyLoads(in, scheme, geometry);
             for (auto& e : effects_) e->respondToFluid(*this, dt);
         }
-        forEach(n, [&](std::size_t i) {
+        parallelFor(n, [&](std::size_t i) {
             P.vel[i] += dt * P.acc[i];
             P.pos[i] += 0.5 * dt * P.vel[i];
         });
         if (decomposition_) updateGhosts(ghostVelocities | moving);
-        pairPass([&] { forEach(n, [&](std::size_t i) { P.drho[i] = continuity(in, scheme, geometry, i); }); });
+        pairPass([&] { parallelFor(n, [&](std::size_t i) { P.drho[i] = continuity(in, scheme, geometry, i); }); });
     };
     if (setup_.schemes.scheme == SchemeType::riemann)
         passes(RiemannScheme{{setup_.schemes.eta, setup_.schemes.limiter}});

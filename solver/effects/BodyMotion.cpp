@@ -6,14 +6,12 @@
 // velocity, the pressure extrapolation with a_w, the no-slip viscous mirror), so the pair loops do not change.
 // Moving the particles by the increment of the pose, rather than from a stored reference position, keeps a
 // restart from a written time bit-exact.
+#include "core/ParallelLoops.hpp"
 #include "core/Simulation.hpp"
 #include "motion/RigidMotion.hpp"
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
-
-#include <tbb/blocked_range.h>
-#include <tbb/parallel_reduce.h>
 
 #include <algorithm>
 
@@ -61,25 +59,22 @@ private:
         for (std::size_t b = 0; b < motionOfBody_.size(); ++b)
             if (motionOfBody_[b] >= 0) omega[b] = mid[static_cast<std::size_t>(motionOfBody_[b])].omega;
         auto& P = sim.mutableParticles();
-        maxSpeed_ = tbb::parallel_reduce(
-            tbb::blocked_range<std::size_t>(0, P.size()), 0.0,
-            [&](const auto& range, double speed) {
-                for (std::size_t w = range.begin(); w != range.end(); ++w) {
-                    if (P.kind[w] != Kind::wall) continue;
-                    const int m = motionOfBody_[static_cast<std::size_t>(P.material[w])];
-                    if (m < 0) continue;
-                    const auto k = static_cast<std::size_t>(m);
-                    Vec3 x = Vec3::Zero();
-                    x.template head<D>() = P.pos[w];
-                    const Vec3 r = x - from[k].centre();
-                    const Vec3 xMid = mid[k].centre() + toMid[k] * r;
-                    const Vec3 v = mid[k].pointVelocity(xMid), a = mid[k].pointAcceleration(xMid);
-                    if (dt > 0) P.pos[w] = (to[k].centre() + toEnd[k] * r).template head<D>();
-                    P.vel[w] = v.template head<D>();
-                    P.acc[w] = a.template head<D>();
-                    speed = std::max(speed, v.norm());
-                }
-                return speed;
+        maxSpeed_ = parallelReduce(
+            P.size(), 0.0,
+            [&](std::size_t w, double speed) {
+                if (P.kind[w] != Kind::wall) return speed;
+                const int m = motionOfBody_[static_cast<std::size_t>(P.material[w])];
+                if (m < 0) return speed;
+                const auto k = static_cast<std::size_t>(m);
+                Vec3 x = Vec3::Zero();
+                x.template head<D>() = P.pos[w];
+                const Vec3 r = x - from[k].centre();
+                const Vec3 xMid = mid[k].centre() + toMid[k] * r;
+                const Vec3 v = mid[k].pointVelocity(xMid), a = mid[k].pointAcceleration(xMid);
+                if (dt > 0) P.pos[w] = (to[k].centre() + toEnd[k] * r).template head<D>();
+                P.vel[w] = v.template head<D>();
+                P.acc[w] = a.template head<D>();
+                return std::max(speed, v.norm());
             },
             [](double a, double b) { return std::max(a, b); });
     }

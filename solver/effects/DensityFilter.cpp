@@ -3,10 +3,8 @@
 //   incremental                      rho_i = sum_j m_j W_ij / min(1, sum_j (m_j / rho*_j) W_ij)
 // with rho* the continuity density before the filter and j running over i itself too. Walls are left out: they
 // carry no evolved density, and the normalisation makes a wall-side deficit harmless.
+#include "core/ParallelLoops.hpp"
 #include "core/Simulation.hpp"
-
-#include <tbb/blocked_range.h>
-#include <tbb/parallel_for.h>
 
 #include <fmt/format.h>
 
@@ -45,11 +43,9 @@ public:
         auto& filtered = sim.scratch();
         filtered.resize(P.nFluid);
         const bool instant = type_ == "instant";
-        tbb::parallel_for(tbb::blocked_range<std::size_t>(0, P.nFluid), [&](const auto& range) {
-            for (std::size_t i = range.begin(); i != range.end(); ++i) {
-                const auto [mass, volume] = shepardSums(sim, i);
-                filtered[i] = mass / (instant ? volume : std::min(1.0, volume));
-            }
+        parallelFor(P.nFluid, [&](std::size_t i) {
+            const auto [mass, volume] = shepardSums(sim, i);
+            filtered[i] = mass / (instant ? volume : std::min(1.0, volume));
         });
         std::copy(filtered.begin(), filtered.end(), P.rho.begin());
         sim.updateFromDensity();

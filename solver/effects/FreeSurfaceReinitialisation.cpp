@@ -9,12 +9,10 @@
 //     0.29 dx and stuck it to the ceiling it had hit (the wall state takes the fluid's pressure);
 //   internal flows (sphSchemes densitySummation: true)           rho = rho_sum
 //     for flows without a free surface: the density cannot drift as the particle lattice deforms.
+#include "core/ParallelLoops.hpp"
 #include "effects/SummationDensity.hpp"
 
 #include <optional>
-
-#include <tbb/blocked_range.h>
-#include <tbb/parallel_for.h>
 
 namespace sluice {
 
@@ -37,15 +35,13 @@ public:
         auto& P = sim.mutableParticles();
         auto& next = sim.scratch();
         next.resize(P.nFluid);
-        tbb::parallel_for(tbb::blocked_range<std::size_t>(0, P.nFluid), [&](const auto& range) {
-            for (std::size_t i = range.begin(); i != range.end(); ++i) {
-                const double rhoSum = summation(sim, i), rhoStar = P.rho[i], rho0_ = sim.eosOf(i).rho0();
-                if constexpr (FreeSurface) {
-                    next[i] = rhoSum + std::max(0.0, rhoStar - rhoSum) * rho0_ / rhoStar;
-                    if (rhoSum < surfaceKernelSum * rho0_) next[i] = std::max(next[i], rho0_);
-                } else {
-                    next[i] = rhoSum;
-                }
+        parallelFor(P.nFluid, [&](std::size_t i) {
+            const double rhoSum = summation(sim, i), rhoStar = P.rho[i], rho0_ = sim.eosOf(i).rho0();
+            if constexpr (FreeSurface) {
+                next[i] = rhoSum + std::max(0.0, rhoStar - rhoSum) * rho0_ / rhoStar;
+                if (rhoSum < surfaceKernelSum * rho0_) next[i] = std::max(next[i], rho0_);
+            } else {
+                next[i] = rhoSum;
             }
         });
         std::copy(next.begin(), next.end(), P.rho.begin());

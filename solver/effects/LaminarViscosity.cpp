@@ -3,10 +3,8 @@
 // sphSchemes `viscousTerm: central`, (d + 2) (v_ij . e) e in place of v_ij (Monaghan 1997, Cleary 1998).
 // Computed once per advection step into the prior acceleration, so its time-step limit enters the advection
 // step: h^2/nu, a third of it for the central form, whose compressive modes see mu (lap + 2 grad div) = 3 mu k^2.
+#include "core/ParallelLoops.hpp"
 #include "core/Simulation.hpp"
-
-#include <tbb/blocked_range.h>
-#include <tbb/parallel_for.h>
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
@@ -40,19 +38,17 @@ public:
         const double eps = 0.01 * W.h();
         const auto& omega = sim.wallAngularVelocity();
         auto& acc = sim.priorAcceleration();
-        tbb::parallel_for(tbb::blocked_range<std::size_t>(0, P.nFluid), [&](const auto& range) {
-            for (std::size_t i = range.begin(); i != range.end(); ++i) {
-                Vec<D> sum = Vec<D>::Zero();
-                ns.forEachNeighbour(i, P.pos, Row::all, [&](const Neighbour<D>& n) {
-                    const std::uint32_t j = n.j;
-                    if (n.wall && !noSlip_[P.material[j]]) return;
-                    const double r = n.d.norm();
-                    if (n.wall) sum += noSlipViscousSummand(P, i, j, r, W.dW(r), eps, omega[P.material[j]], central_);
-                    else sum += (P.mass[j] / P.rho[j] * W.dW(r) / (r + eps)) *
-                                viscousPairVelocity<D>(P.vel[i] - P.vel[j], n.d, r, central_);
-                });
-                acc[i] += 2.0 * mu_[static_cast<std::size_t>(P.material[i])] / P.rho[i] * sum;
-            }
+        parallelFor(P.nFluid, [&](std::size_t i) {
+            Vec<D> sum = Vec<D>::Zero();
+            ns.forEachNeighbour(i, P.pos, Row::all, [&](const Neighbour<D>& n) {
+                const std::uint32_t j = n.j;
+                if (n.wall && !noSlip_[P.material[j]]) return;
+                const double r = n.d.norm();
+                if (n.wall) sum += noSlipViscousSummand(P, i, j, r, W.dW(r), eps, omega[P.material[j]], central_);
+                else sum += (P.mass[j] / P.rho[j] * W.dW(r) / (r + eps)) *
+                            viscousPairVelocity<D>(P.vel[i] - P.vel[j], n.d, r, central_);
+            });
+            acc[i] += 2.0 * mu_[static_cast<std::size_t>(P.material[i])] / P.rho[i] * sum;
         });
     }
 

@@ -9,11 +9,9 @@
 // that the wall pressure's extrapolation sees it as it sees gravity; the continuity equation's hydrostatic
 // correction takes the uniform part R^T (g - A). Positions, velocities, probes and forces are all in the frame.
 //   effects: { movingFrame: { motion: { type: oscillatingRotating, origin: [0.45, 0], amplitude: 4, period: 1.6 } } }
+#include "core/ParallelLoops.hpp"
 #include "core/Simulation.hpp"
 #include "motion/RigidMotion.hpp"
-
-#include <tbb/blocked_range.h>
-#include <tbb/parallel_for.h>
 
 #include <Eigen/Geometry>
 
@@ -37,14 +35,12 @@ public:
         sim.hydrostaticGravity() += uniform.template head<D>();
         const auto& P = sim.particles();
         auto& acc = sim.priorAcceleration();
-        tbb::parallel_for(tbb::blocked_range<std::size_t>(0, P.nFluid), [&](const auto& range) {
-            for (std::size_t i = range.begin(); i != range.end(); ++i) {
-                Vec3 r = -origin, v = Vec3::Zero();
-                r.template head<D>() += P.pos[i];
-                v.template head<D>() = P.vel[i];
-                const Vec3 a = uniform - dW.cross(r) - W.cross(W.cross(r)) - 2.0 * W.cross(v);
-                acc[i] += a.template head<D>();
-            }
+        parallelFor(P.nFluid, [&](std::size_t i) {
+            Vec3 r = -origin, v = Vec3::Zero();
+            r.template head<D>() += P.pos[i];
+            v.template head<D>() = P.vel[i];
+            const Vec3 a = uniform - dW.cross(r) - W.cross(W.cross(r)) - 2.0 * W.cross(v);
+            acc[i] += a.template head<D>();
         });
     }
 

@@ -8,10 +8,8 @@
 // and never adds any, and leaves every pair that stays farther apart than d_c alone: with d_c below the
 // spacing of the strongest compression (0.77 dx at a water hammer of 0.3 c0), the acoustic response is the
 // pressure's. Once per advection step, from the positions the neighbour lists were built with.
+#include "core/ParallelLoops.hpp"
 #include "core/Simulation.hpp"
-
-#include <tbb/blocked_range.h>
-#include <tbb/parallel_for.h>
 
 #include <fmt/format.h>
 
@@ -37,30 +35,26 @@ public:
         const double reach = distance_ * sim.setup().dx, dt = step.dt;
         impulse_.resize(P.nFluid);
         // Every pair's impulse from the velocities before any collision, so that i and j see the same one.
-        tbb::parallel_for(tbb::blocked_range<std::size_t>(0, P.nFluid), [&](const auto& range) {
-            for (std::size_t i = range.begin(); i != range.end(); ++i) {
-                Vec<D> dv = Vec<D>::Zero();
-                ns.forEachNeighbour(i, P.pos, Row::all, [&](const Neighbour<D>& nb) {
-                    const std::uint32_t j = nb.j;
-                    // Most pairs are too far apart to meet within dt: r >= reach + |v_ij| dt rules a collision out,
-                    // and r^2 >= 2.5 (reach^2 + |v_ij|^2 dt^2) implies it (with 25 % to spare over rounding, as
-                    // (a + b)^2 <= 2 (a^2 + b^2)), without a square root.
-                    const double r2 = nb.d.squaredNorm();
-                    if (r2 >= 2.5 * (reach * reach + (P.vel[i] - P.vel[j]).squaredNorm() * dt * dt)) return;
-                    const double r = std::sqrt(r2);
-                    if (r == 0) return;
-                    const Vec<D> n = nb.d / r;
-                    const double approach = -(P.vel[i] - P.vel[j]).dot(n);
-                    if (approach <= 0 || r - approach * dt >= reach) return;
-                    const double share = nb.wall ? 1.0 : P.mass[j] / (P.mass[i] + P.mass[j]);
-                    dv += ((1 + restitution_) * share * approach) * n;
-                });
-                impulse_[i] = dv;
-            }
+        parallelFor(P.nFluid, [&](std::size_t i) {
+            Vec<D> dv = Vec<D>::Zero();
+            ns.forEachNeighbour(i, P.pos, Row::all, [&](const Neighbour<D>& nb) {
+                const std::uint32_t j = nb.j;
+                // Most pairs are too far apart to meet within dt: r >= reach + |v_ij| dt rules a collision out,
+                // and r^2 >= 2.5 (reach^2 + |v_ij|^2 dt^2) implies it (with 25 % to spare over rounding, as
+                // (a + b)^2 <= 2 (a^2 + b^2)), without a square root.
+                const double r2 = nb.d.squaredNorm();
+                if (r2 >= 2.5 * (reach * reach + (P.vel[i] - P.vel[j]).squaredNorm() * dt * dt)) return;
+                const double r = std::sqrt(r2);
+                if (r == 0) return;
+                const Vec<D> n = nb.d / r;
+                const double approach = -(P.vel[i] - P.vel[j]).dot(n);
+                if (approach <= 0 || r - approach * dt >= reach) return;
+                const double share = nb.wall ? 1.0 : P.mass[j] / (P.mass[i] + P.mass[j]);
+                dv += ((1 + restitution_) * share * approach) * n;
+            });
+            impulse_[i] = dv;
         });
-        tbb::parallel_for(tbb::blocked_range<std::size_t>(0, P.nFluid), [&](const auto& range) {
-            for (std::size_t i = range.begin(); i != range.end(); ++i) P.vel[i] += impulse_[i];
-        });
+        parallelFor(P.nFluid, [&](std::size_t i) { P.vel[i] += impulse_[i]; });
         return true;
     }
 

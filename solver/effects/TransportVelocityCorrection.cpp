@@ -3,10 +3,8 @@
 // neighbours crowd. On a uniform lattice the sum vanishes; where a strain field lines particles up (the saddle
 // points of a Taylor-Green vortex) it keeps them spread, so the flow stays resolved. A free surface would be
 // pulled apart by it: it is for enclosed flows (sphSchemes transportVelocity: { coefficient: 0.2 }).
+#include "core/ParallelLoops.hpp"
 #include "core/Simulation.hpp"
-
-#include <tbb/blocked_range.h>
-#include <tbb/parallel_for.h>
 
 #include <fmt/format.h>
 
@@ -24,19 +22,15 @@ public:
         const auto& W = sim.kernel();
         const double h = W.h();
         shift_.resize(P.nFluid);
-        tbb::parallel_for(tbb::blocked_range<std::size_t>(0, P.nFluid), [&](const auto& range) {
-            for (std::size_t i = range.begin(); i != range.end(); ++i) {
-                Vec<D> sum = Vec<D>::Zero();
-                ns.forEachNeighbour(i, P.pos, Row::all, [&](const Neighbour<D>& n) {
-                    const auto g = pairGeometry(n.d, W);
-                    sum -= (2.0 * P.mass[n.j] / P.rho[n.j] * g.dW) * g.e;   // grad_i W_ij = -W'(r) e_ij
-                });
-                shift_[i] = coefficient_ * h * h * sum;
-            }
+        parallelFor(P.nFluid, [&](std::size_t i) {
+            Vec<D> sum = Vec<D>::Zero();
+            ns.forEachNeighbour(i, P.pos, Row::all, [&](const Neighbour<D>& n) {
+                const auto g = pairGeometry(n.d, W);
+                sum -= (2.0 * P.mass[n.j] / P.rho[n.j] * g.dW) * g.e;   // grad_i W_ij = -W'(r) e_ij
+            });
+            shift_[i] = coefficient_ * h * h * sum;
         });
-        tbb::parallel_for(tbb::blocked_range<std::size_t>(0, P.nFluid), [&](const auto& range) {
-            for (std::size_t i = range.begin(); i != range.end(); ++i) P.pos[i] -= shift_[i];
-        });
+        parallelFor(P.nFluid, [&](std::size_t i) { P.pos[i] -= shift_[i]; });
         return true;
     }
 

@@ -10,11 +10,9 @@
 // It acts as an impulse once per advection step, not through the prior acceleration: the wall particles' pressure
 // is extrapolated with the prior acceleration (p_i + rho r (a_i - a_w).e_iw), and a stress along the wall in it
 // would raise the pressure of the wall particles behind i and push i on, cancelling about a fifth of the stress.
+#include "core/ParallelLoops.hpp"
 #include "core/Simulation.hpp"
 #include "effects/LawOfTheWall.hpp"
-
-#include <tbb/blocked_range.h>
-#include <tbb/parallel_for.h>
 
 #include <fmt/format.h>
 
@@ -41,37 +39,35 @@ public:
         const auto& W = sim.kernel();
         const double dt = step.dt, dx = sim.setup().dx;
         // Each particle's impulse needs only its own velocity and the walls': updated in place.
-        tbb::parallel_for(tbb::blocked_range<std::size_t>(0, P.nFluid), [&](const auto& range) {
-            for (std::size_t i = range.begin(); i != range.end(); ++i) {
-                Vec<D> s = Vec<D>::Zero();
-                ns.forEachNeighbour(i, P.pos, Row::walls, [&](const Neighbour<D>& n) {
-                    if (!friction_[P.material[n.j]]) return;
-                    const double r = n.d.norm();
-                    if (r > 0) s -= (P.mass[n.j] / P.rho[n.j] * W.dW(r) / r) * n.d;
-                });
-                const double surface = s.norm();
-                if (surface == 0) continue;
-                const Vec<D> n = s / surface;
-                // The wall's surface lies dx/2 beyond its first row of particles; the nearest one gives y and v_w.
-                double y = std::numeric_limits<double>::infinity();
-                Vec<D> vw = Vec<D>::Zero();
-                ns.forEachNeighbour(i, P.pos, Row::walls, [&](const Neighbour<D>& w) {
-                    if (!friction_[P.material[w.j]]) return;
-                    const double height = w.d.dot(n) - 0.5 * dx;
-                    if (height < y) y = height, vw = P.vel[w.j];
-                });
-                const Vec<D> relative = P.vel[i] - vw;
-                const Vec<D> along = relative - relative.dot(n) * n;
-                const double U = along.norm();
-                if (U == 0) continue;
-                // y is exact on a flat wall. In a corner n is the bisector and y comes out short (0.21 dx for the
-                // corner particle), and a particle pressed into the wall has y < 0: both are held at dx/4. There,
-                // too, |s| exceeds a flat wall's, and the impulse is held to U: it stops i, never reverses it.
-                const double uTau = lawOfTheWall::frictionVelocity(U, std::max(y, 0.25 * dx),
-                                                               nu_[static_cast<std::size_t>(P.material[i])]);
-                const double dv = std::min(2 * surface * uTau * uTau * dt, U);
-                P.vel[i] -= (dv / U) * along;
-            }
+        parallelFor(P.nFluid, [&](std::size_t i) {
+            Vec<D> s = Vec<D>::Zero();
+            ns.forEachNeighbour(i, P.pos, Row::walls, [&](const Neighbour<D>& n) {
+                if (!friction_[P.material[n.j]]) return;
+                const double r = n.d.norm();
+                if (r > 0) s -= (P.mass[n.j] / P.rho[n.j] * W.dW(r) / r) * n.d;
+            });
+            const double surface = s.norm();
+            if (surface == 0) return;
+            const Vec<D> n = s / surface;
+            // The wall's surface lies dx/2 beyond its first row of particles; the nearest one gives y and v_w.
+            double y = std::numeric_limits<double>::infinity();
+            Vec<D> vw = Vec<D>::Zero();
+            ns.forEachNeighbour(i, P.pos, Row::walls, [&](const Neighbour<D>& w) {
+                if (!friction_[P.material[w.j]]) return;
+                const double height = w.d.dot(n) - 0.5 * dx;
+                if (height < y) y = height, vw = P.vel[w.j];
+            });
+            const Vec<D> relative = P.vel[i] - vw;
+            const Vec<D> along = relative - relative.dot(n) * n;
+            const double U = along.norm();
+            if (U == 0) return;
+            // y is exact on a flat wall. In a corner n is the bisector and y comes out short (0.21 dx for the
+            // corner particle), and a particle pressed into the wall has y < 0: both are held at dx/4. There,
+            // too, |s| exceeds a flat wall's, and the impulse is held to U: it stops i, never reverses it.
+            const double uTau = lawOfTheWall::frictionVelocity(U, std::max(y, 0.25 * dx),
+                                                           nu_[static_cast<std::size_t>(P.material[i])]);
+            const double dv = std::min(2 * surface * uTau * uTau * dt, U);
+            P.vel[i] -= (dv / U) * along;
         });
         return true;
     }

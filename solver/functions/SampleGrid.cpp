@@ -11,12 +11,11 @@
 // over the fluid particles within the kernel support. `cells: [nx, ny]` cells between `min` and `max` give
 // (nx + 1) (ny + 1) nodes; `spacing: s` gives round(L / s) cells per axis, at least one.
 //   grid: { type: sampleGrid, min: [0, 0], max: [2, 1], spacing: 0.01, interval: 0.1 }
+#include "core/ParallelLoops.hpp"
 #include "functions/FunctionObject.hpp"
 #include "io/TimeDirectory.hpp"
 
 #include <fmt/format.h>
-#include <tbb/blocked_range.h>
-#include <tbb/parallel_for.h>
 
 #include <vtkCommand.h>
 #include <vtkDoubleArray.h>
@@ -125,17 +124,15 @@ private:
         double* rho = density->GetPointer(0);
         double* U = velocity->GetPointer(0);
         const double nan = std::numeric_limits<double>::quiet_NaN();
-        tbb::parallel_for(tbb::blocked_range<std::size_t>(0, count), [&](const auto& r) {
-            for (std::size_t m = r.begin(); m != r.end(); ++m) {
-                const auto ijk = nodeIndex(m, n);
-                Vec<D> x;
-                for (int k = 0; k < D; ++k) x[k] = min_[k] + static_cast<double>(ijk[k]) * step[k];
-                const auto sums = kernelSums(s, x);
-                phi[m] = sums.w;
-                p[m] = sums.w > 0 ? sums.p / sums.w : nan;
-                rho[m] = sums.w > 0 ? sums.rho / sums.w : nan;
-                for (int k = 0; k < 3; ++k) U[3 * m + k] = k < D && sums.w > 0 ? sums.U[k] / sums.w : k < D ? nan : 0.0;
-            }
+        parallelFor(count, [&](std::size_t m) {
+            const auto ijk = nodeIndex(m, n);
+            Vec<D> x;
+            for (int k = 0; k < D; ++k) x[k] = min_[k] + static_cast<double>(ijk[k]) * step[k];
+            const auto sums = kernelSums(s, x);
+            phi[m] = sums.w;
+            p[m] = sums.w > 0 ? sums.p / sums.w : nan;
+            rho[m] = sums.w > 0 ? sums.rho / sums.w : nan;
+            for (int k = 0; k < 3; ++k) U[3 * m + k] = k < D && sums.w > 0 ? sums.U[k] / sums.w : k < D ? nan : 0.0;
         });
         auto image = vtkSmartPointer<vtkImageData>::New();
         image->SetDimensions(static_cast<int>(n[0]), static_cast<int>(n[1]), static_cast<int>(n[2]));

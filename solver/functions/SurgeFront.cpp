@@ -4,11 +4,10 @@
 // support 2h, plus half a particle spacing (a particle stands for the cell of width dx around it):
 //   front = max_i { s x_i[axis] : i fluid, n_i >= minNeighbours } * s + s dx / 2,   s = direction (+1 or -1)
 //   front: { type: surgeFront, axis: x, direction: 1, minNeighbours: 3, interval: 0.01 }
+#include "core/ParallelLoops.hpp"
 #include "functions/FunctionObject.hpp"
 
 #include <fmt/format.h>
-#include <tbb/blocked_range.h>
-#include <tbb/parallel_reduce.h>
 
 #include <limits>
 
@@ -41,13 +40,11 @@ private:
         const auto& P = s.particles();
         const auto& ns = s.neighbours();
         const double none = -std::numeric_limits<double>::infinity();
-        const double best = tbb::parallel_reduce(
-            tbb::blocked_range<std::size_t>(0, P.nFluid), none,
-            [&](const auto& r, double acc) {
-                for (std::size_t i = r.begin(); i != r.end(); ++i)
-                    if (ns.wallBegin(i) - ns.rowBegin(i) >= static_cast<std::size_t>(minNeighbours_))
-                        acc = std::max(acc, direction_ * P.pos[i][axis_]);
-                return acc;
+        const double best = parallelReduce(
+            P.nFluid, none,
+            [&](std::size_t i, double acc) {
+                const bool inside = ns.wallBegin(i) - ns.rowBegin(i) >= static_cast<std::size_t>(minNeighbours_);
+                return inside ? std::max(acc, direction_ * P.pos[i][axis_]) : acc;
             },
             [](double a, double b) { return std::max(a, b); });   // a maximum: the same whatever the split
         const double front = best == none ? std::numeric_limits<double>::quiet_NaN()

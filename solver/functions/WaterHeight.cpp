@@ -12,12 +12,11 @@
 //     capacitance) reads its wetted length and OpenFOAM's interfaceHeight integrates alpha; spray counts by its
 //     volume, not its height, and a dry line reads 0. On water standing on a floor at the level 0 it is the surface.
 //   gauges: { type: waterHeight, points: [[0.5], [1.0]], interval: 0.01, measure: depth }
+#include "core/ParallelLoops.hpp"
 #include "functions/FunctionObject.hpp"
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
-#include <tbb/blocked_range.h>
-#include <tbb/parallel_for.h>
 
 #include <cmath>
 #include <limits>
@@ -92,46 +91,44 @@ private:
         }
         const double reach = s.kernel().support(), step = 0.25 * s.setup().dx;
         std::vector<double> heights(stations_.size());
-        tbb::parallel_for(tbb::blocked_range<std::size_t>(0, stations_.size()), [&](const auto& r) {
-            for (std::size_t k = r.begin(); k != r.end(); ++k) {
-                Vec<D> x = stations_[k];
-                // The scan's range: the fluid within 2h of the line, the only fluid phi sees on it.
-                double top = -std::numeric_limits<double>::infinity(), bottom = -top;
-                for (std::size_t i = 0; i < P.nFluid; ++i) {
-                    Vec<D> d = s.grid().separation(P.pos[i], x);
-                    d[vertical_] = 0;
-                    if (d.cwiseAbs().maxCoeff() > reach) continue;
-                    top = std::max(top, up_ * P.pos[i][vertical_]);
-                    bottom = std::min(bottom, up_ * P.pos[i][vertical_]);
+        parallelFor(stations_.size(), [&](std::size_t k) {
+            Vec<D> x = stations_[k];
+            // The scan's range: the fluid within 2h of the line, the only fluid phi sees on it.
+            double top = -std::numeric_limits<double>::infinity(), bottom = -top;
+            for (std::size_t i = 0; i < P.nFluid; ++i) {
+                Vec<D> d = s.grid().separation(P.pos[i], x);
+                d[vertical_] = 0;
+                if (d.cwiseAbs().maxCoeff() > reach) continue;
+                top = std::max(top, up_ * P.pos[i][vertical_]);
+                bottom = std::min(bottom, up_ * P.pos[i][vertical_]);
+            }
+            // phi at the level u, counted upwards
+            auto phi = [&](double u) {
+                x[vertical_] = up_ * u;
+                return kernelVolume(s, x);
+            };
+            if (depth_) {
+                heights[k] = 0;
+                if (top < bottom) return;   // no fluid within 2h of the line
+                const double from = bottom - reach, length = top - bottom + 2 * reach;
+                // an even count of intervals of at most dx/8
+                const int n = 2 * static_cast<int>(std::ceil(length / step));
+                const double du = length / n;
+                double sum = phi(from) + phi(from + length);
+                for (int m = 1; m < n; ++m) sum += (m % 2 ? 4 : 2) * phi(from + m * du);
+                heights[k] = sum * du / 3;
+                return;
+            }
+            heights[k] = std::numeric_limits<double>::quiet_NaN();
+            for (double above = top + reach, u = above - step; u >= bottom - reach; above = u, u -= step) {
+                if (phi(u) < 0.5) continue;
+                double lo = u, hi = above;   // phi(lo) >= 0.5 > phi(hi)
+                while (hi - lo > 1e-3 * s.setup().dx) {
+                    const double mid = 0.5 * (lo + hi);
+                    (phi(mid) >= 0.5 ? lo : hi) = mid;
                 }
-                // phi at the level u, counted upwards
-                auto phi = [&](double u) {
-                    x[vertical_] = up_ * u;
-                    return kernelVolume(s, x);
-                };
-                if (depth_) {
-                    heights[k] = 0;
-                    if (top < bottom) continue;   // no fluid within 2h of the line
-                    const double from = bottom - reach, length = top - bottom + 2 * reach;
-                    // an even count of intervals of at most dx/8
-                    const int n = 2 * static_cast<int>(std::ceil(length / step));
-                    const double du = length / n;
-                    double sum = phi(from) + phi(from + length);
-                    for (int m = 1; m < n; ++m) sum += (m % 2 ? 4 : 2) * phi(from + m * du);
-                    heights[k] = sum * du / 3;
-                    continue;
-                }
-                heights[k] = std::numeric_limits<double>::quiet_NaN();
-                for (double above = top + reach, u = above - step; u >= bottom - reach; above = u, u -= step) {
-                    if (phi(u) < 0.5) continue;
-                    double lo = u, hi = above;   // phi(lo) >= 0.5 > phi(hi)
-                    while (hi - lo > 1e-3 * s.setup().dx) {
-                        const double mid = 0.5 * (lo + hi);
-                        (phi(mid) >= 0.5 ? lo : hi) = mid;
-                    }
-                    heights[k] = up_ * 0.5 * (lo + hi);
-                    break;
-                }
+                heights[k] = up_ * 0.5 * (lo + hi);
+                break;
             }
         });
         for (double h : heights) row += fmt::format(",{:.9g}", h);

@@ -5,6 +5,7 @@
 // along it meets nothing, a free-slip wall; the viscous term makes a no-slip wall), and the pressure extrapolated
 // from p_i hydrostatically along e_iw with the acceleration without pressure relative to the wall's.
 // Each wall particle carries its body's velocity and acceleration (Particles vel, acc), set by the body.
+#include "core/ParallelLoops.hpp"
 #include "core/Particles.hpp"
 #include "eos/EquationOfState.hpp"
 #include "interaction/Schemes.hpp"
@@ -12,9 +13,6 @@
 #include "neighbours/NeighbourSearch.hpp"
 
 #include <Eigen/Geometry>
-
-#include <tbb/blocked_range.h>
-#include <tbb/parallel_for.h>
 
 #include <algorithm>
 #include <vector>
@@ -97,16 +95,14 @@ inline Vec<D> noSlipViscousSummand(const Particles<D>& P, std::size_t i, std::si
 template <int D>
 void wallNormals(const Particles<D>& P, const NeighbourSearch<D>& ns, const Kernel& kernel, std::vector<Vec<D>>& out) {
     out.resize(P.nFluid);
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, P.nFluid), [&](const auto& range) {
-        for (std::size_t i = range.begin(); i != range.end(); ++i) {
-            Vec<D> sum = Vec<D>::Zero();
-            ns.forEachNeighbour(i, P.pos, Row::walls, [&](const Neighbour<D>& w) {
-                const auto g = pairGeometry(w.d, kernel);
-                sum += g.dW * g.e;   // -grad_i W_iw = W'(r) e_iw, e_iw towards the wall and W' < 0
-            });
-            const double norm = sum.norm();
-            out[i] = norm > 0 ? Vec<D>(sum / norm) : Vec<D>::Zero();
-        }
+    parallelFor(P.nFluid, [&](std::size_t i) {
+        Vec<D> sum = Vec<D>::Zero();
+        ns.forEachNeighbour(i, P.pos, Row::walls, [&](const Neighbour<D>& w) {
+            const auto g = pairGeometry(w.d, kernel);
+            sum += g.dW * g.e;   // -grad_i W_iw = W'(r) e_iw, e_iw towards the wall and W' < 0
+        });
+        const double norm = sum.norm();
+        out[i] = norm > 0 ? Vec<D>(sum / norm) : Vec<D>::Zero();
     });
 }
 

@@ -1,11 +1,8 @@
 #include "neighbours/NeighbourSearch.hpp"
 
+#include "core/ParallelLoops.hpp"
 #include "core/Storage.hpp"
 
-#include <tbb/blocked_range.h>
-#include <tbb/parallel_for.h>
-#include <tbb/parallel_scan.h>
-#include <tbb/parallel_sort.h>
 
 #include <algorithm>
 #include <atomic>
@@ -49,9 +46,7 @@ void NeighbourSearch<D>::binParticles(const std::vector<Vec<D>>& pos, const std:
     const std::size_t n = pos.size();
     cellOfParticle_.resize(n);
     order_.resize(n);
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n), [&](const auto& r) {
-        for (std::size_t i = r.begin(); i != r.end(); ++i) cellOfParticle_[i] = static_cast<std::uint32_t>(cellOf(pos[i]));
-    });
+    parallelFor(n, [&](std::size_t i) { cellOfParticle_[i] = static_cast<std::uint32_t>(cellOf(pos[i])); });
     std::fill(cellStart_.begin(), cellStart_.end(), 0);
     for (std::size_t i = 0; i < n; ++i) ++cellStart_[cellOfParticle_[i] + 1];
     for (std::size_t c = 1; c < cellStart_.size(); ++c) cellStart_[c] += cellStart_[c - 1];
@@ -59,8 +54,8 @@ void NeighbourSearch<D>::binParticles(const std::vector<Vec<D>>& pos, const std:
     cursor.assign(cellStart_.begin(), cellStart_.end() - 1);
     for (std::size_t i = 0; i < n; ++i) order_[cursor[cellOfParticle_[i]]++] = static_cast<std::uint32_t>(i);
     // Insertion sort: a cell holds a few particles, and since sortByCell orders them by id, they are nearly in order.
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, cellStart_.size() - 1, 4096), [&](const auto& r) {
-        for (std::size_t c = r.begin(); c != r.end(); ++c)
+    parallelForBlocks(cellStart_.size() - 1, 4096, [&](std::size_t firstCell, std::size_t endCell) {
+        for (std::size_t c = firstCell; c != endCell; ++c)
             for (std::uint32_t m = cellStart_[c] + 1; m < cellStart_[c + 1]; ++m) {
                 const std::uint32_t j = order_[m];
                 std::uint32_t q = m;
@@ -138,9 +133,9 @@ void NeighbourSearch<D>::build(const std::vector<Vec<D>>& pos, const std::vector
     const bool periodic = box_.anyPeriodic();
     for (int attempt = 0; attempt < 2; ++attempt) {
         std::atomic<bool> overflow{false};
-        tbb::parallel_for(tbb::blocked_range<std::size_t>(0, blocks, 1), [&](const auto& r) {
+        parallelForBlocks(blocks, 1, [&](std::size_t firstBlock, std::size_t endBlock) {
             auto& [near, walls] = rowScratch_.local();
-            for (std::size_t b = r.begin(); b != r.end(); ++b) {
+            for (std::size_t b = firstBlock; b != endBlock; ++b) {
                 std::size_t at = slotStart_[b];
                 const std::size_t slotEnd = slotStart_[b + 1];
                 for (std::size_t i = b * blockSize, end = std::min(rows, i + blockSize); i < end; ++i) {
@@ -220,9 +215,7 @@ template <int D> void NeighbourSearch<D>::sortByCell(Particles<D>& particles) {
         // One scratch array per element type, passed along by swapping: no allocation once warm.
         auto& sorted = std::get<std::decay_t<decltype(array)>>(reorderScratch_);
         sorted.resize(n);
-        tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n), [&](const auto& r) {
-            for (std::size_t i = r.begin(); i != r.end(); ++i) sorted[i] = array[perm[i]];
-        });
+        parallelFor(n, [&](std::size_t i) { sorted[i] = array[perm[i]]; });
         array.swap(sorted);
     });
 }

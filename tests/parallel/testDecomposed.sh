@@ -1,9 +1,8 @@
 #!/usr/bin/env bash
 # Decomposed runs against the serial run: each tutorial, shortened, on 1, 2 and 3 processes (oversubscribed where
 # the machine has fewer cores) must write the serial run's state, since every fluid particle sums over the same
-# neighbours in the same order whichever process holds it: to the bit, or within 1e-12 relative where GCC's
-# contraction of multiply-adds differs between the vector and the scalar form of a loop (a particle's iteration
-# falls into one or the other by where it lies in a thread's range; DESIGN.md section 8), and its function objects
+# neighbours in the same order whichever process holds it, and every parallel loop computes an index with one
+# compiled copy of its body (core/ParallelLoops.hpp): to the bit (DESIGN.md section 8), and its function objects
 # must record the serial run's samples (sameSamples). Then a process is killed
 # mid-run: the job must stop with the last written time whole, and a restart from it on another number of
 # processes must end as the run that was never killed.
@@ -47,7 +46,7 @@ prepare() {
          -e "s/^writeControl:.*/writeControl: adjustableRunTime/" -e "s/^purgeWrite:.*/purgeWrite: 0/" "$2/system/controlDict"
 }
 latest() { "$bin/sluiceListTimes" -case "$1" | tail -1; }
-same() { "$bin/compareTimes" -tolerance 1e-12 "$@"; }
+same() { "$bin/compareTimes" -tolerance 0 "$@"; }
 dimension() { grep -q "^dimension: *3" "$1/constant/physicalProperties" && echo 3 || echo 2; }
 # sameSamples A B: the function objects' CSV files under two cases' postProcessing/ hold the same samples: the same
 # files, headers and times, and each value within two units of the 9th printed digit of its column's largest
