@@ -89,6 +89,14 @@ template <int D, bool Periodic> struct LiveGeometry {
     }
 };
 
+// a . b in plain numbers, from its first term: a sum started from 0 costs the pair loops an addition each, since
+// 0 + x is not x when x is -0.
+template <int D> inline double dot(const double* a, const double* b) {
+    double s = a[0] * b[0];
+    for (int d = 1; d < D; ++d) s += a[d] * b[d];
+    return s;
+}
+
 // Calls `loop(soundSpeed)` with the fluid neighbours' sound speed, soundSpeed(j, rho_j): the constant c0 where
 // every particle has one linear EOS, read once, so that the loop holds no branch; else each particle's own.
 template <class Fluids, class Loop> inline auto withSoundSpeed(const Fluids& fluids, Loop&& loop) {
@@ -121,8 +129,7 @@ inline Vec<D> momentum(const PairInputs<D, Fluids>& in, const Scheme& scheme, co
             const double* vj = vel + D * std::size_t(j);   // a 32-bit D j would not fold into the address
             const PairNumbers<D> g = geo.numbers(i, k, j);
             const PairState R{rho[j], p[j], soundSpeed(j, rho[j])};
-            double UL = 0, UR = 0;
-            for (int d = 0; d < D; ++d) UL += vi[d] * g.e[d], UR += vj[d] * g.e[d];
+            const double UL = dot<D>(vi.data(), g.e), UR = dot<D>(vj, g.e);
             const double f = volume[j] * sch.P(L, R, UL, UR, g.r) * g.dW;
             s0 += f * g.e[0];
             s1 += f * g.e[1];
@@ -191,9 +198,7 @@ inline double continuityPass(const PairInputs<D, Fluids>& in, const Scheme& sche
             const std::uint32_t j = list[k];
             const double* vj = vel + D * std::size_t(j);
             const PairNumbers<D> g = geo.numbers(i, k, j);
-            double UL = 0, UR = 0, hydrostatic = 0;
-            for (int d = 0; d < D; ++d)
-                UL += vi[d] * g.e[d], UR += vj[d] * g.e[d], hydrostatic += rho0g[d] * g.e[d];
+            const double UL = dot<D>(vi.data(), g.e), UR = dot<D>(vj, g.e), hydrostatic = dot<D>(rho0g, g.e);
             const PairState R{rho[j], p[j] - hydrostatic * g.r, soundSpeed(j, rho[j])};
             s += volume[j] * term(g, vj, UL, UR, sch.J(L, R, UL, UR)) * g.dW;
         }

@@ -16,12 +16,11 @@ struct RiemannScheme {
     RiemannSolver solver;
 
     double P(const PairState& L, const PairState& R, double UL, double UR, double /*r*/) const {
-        const double rhoBar = 0.5 * (L.rho + R.rho), cBar = 0.5 * (L.c + R.c);
-        return 2.0 * solver.pStar(L.p, R.p, UL, UR, rhoBar, cBar);
+        return solver.twicePStar(L.p, R.p, UL, UR, 0.5 * (L.rho + R.rho), 0.5 * (L.c + R.c));
     }
     double J(const PairState& L, const PairState& R, double UL, double UR) const {
-        const double rhoBar = 0.5 * (L.rho + R.rho), cBar = 0.5 * (L.c + R.c);
-        return 2.0 * (UL - RiemannSolver::UStar(L.p, R.p, UL, UR, rhoBar, cBar));
+        // rhoBar cBar = (rho_L + rho_R)(c_L + c_R) / 4, the second factor the same for every pair of one fluid
+        return RiemannSolver::twiceUJump(L.p, R.p, UL, UR, (L.rho + R.rho) * (0.25 * (L.c + R.c)));
     }
 };
 

@@ -18,14 +18,22 @@ public:
     // c, and eta max(x, 0) = eta/2 (x + |x|) exactly. The pair loops then test no flag and blend nothing.
     double beta(double jump, double cBar) const { return std::min(halfEta_ * (jump + std::fabs(jump)) + floor_, cBar); }
 
-    double pStar(double pL, double pR, double UL, double UR, double rhoBar, double cBar) const {
-        const double jump = UL - UR;    // > 0: the particles approach each other
-        return 0.5 * (pL + pR) + 0.5 * rhoBar * beta(jump, cBar) * jump;
+    // The pair terms take these two sums, 2 p* and 2 (U_L - U*), in the forms with the fewest operations:
+    // the pair loops' cost is their arithmetic. jump = U_L - U_R > 0: the particles approach each other.
+    double twicePStar(double pL, double pR, double UL, double UR, double rhoBar, double cBar) const {
+        const double jump = UL - UR;
+        return pL + pR + rhoBar * beta(jump, cBar) * jump;
+    }
+    static double twiceUJump(double pL, double pR, double UL, double UR, double rhoBarCBar) {
+        return (UL - UR) - (pL - pR) / rhoBarCBar;
     }
 
+    double pStar(double pL, double pR, double UL, double UR, double rhoBar, double cBar) const {
+        return 0.5 * twicePStar(pL, pR, UL, UR, rhoBar, cBar);
+    }
     // U*, the interface velocity along e_ij; it is never limited.
     static double UStar(double pL, double pR, double UL, double UR, double rhoBar, double cBar) {
-        return 0.5 * (UL + UR) + 0.5 * (pL - pR) / (rhoBar * cBar);
+        return UL - 0.5 * twiceUJump(pL, pR, UL, UR, rhoBar * cBar);
     }
 
 private:
