@@ -6,8 +6,8 @@
 // velocity, the pressure extrapolation with a_w, the no-slip viscous mirror), so the pair loops do not change.
 // Moving the particles by the increment of the pose, rather than from a stored reference position, keeps a
 // restart from a written time bit-exact.
-#include "core/ParallelLoops.hpp"
 #include "core/Simulation.hpp"
+#include "effects/DrivenWalls.hpp"
 #include "motion/RigidMotion.hpp"
 
 #include <fmt/format.h>
@@ -58,25 +58,12 @@ private:
         auto& omega = sim.mutableWallAngularVelocity();
         for (std::size_t b = 0; b < motionOfBody_.size(); ++b)
             if (motionOfBody_[b] >= 0) omega[b] = mid[static_cast<std::size_t>(motionOfBody_[b])].omega;
-        auto& P = sim.mutableParticles();
-        maxSpeed_ = parallelReduce(
-            P.size(), 0.0,
-            [&](std::size_t w, double speed) {
-                if (P.kind[w] != Kind::wall) return speed;
-                const int m = motionOfBody_[static_cast<std::size_t>(P.material[w])];
-                if (m < 0) return speed;
-                const auto k = static_cast<std::size_t>(m);
-                Vec3 x = Vec3::Zero();
-                x.template head<D>() = P.pos[w];
-                const Vec3 r = x - from[k].centre();
-                const Vec3 xMid = mid[k].centre() + toMid[k] * r;
-                const Vec3 v = mid[k].pointVelocity(xMid), a = mid[k].pointAcceleration(xMid);
-                if (dt > 0) P.pos[w] = (to[k].centre() + toEnd[k] * r).template head<D>();
-                P.vel[w] = v.template head<D>();
-                P.acc[w] = a.template head<D>();
-                return std::max(speed, v.norm());
-            },
-            [](double a, double b) { return std::max(a, b); });
+        maxSpeed_ = moveDrivenWalls(sim.mutableParticles(), motionOfBody_, [&](const Vec3& x, std::size_t k) {
+            const Vec3 r = x - from[k].centre();
+            const Vec3 xMid = mid[k].centre() + toMid[k] * r;
+            return WallKinematics{dt > 0 ? Vec3(to[k].centre() + toEnd[k] * r) : x, mid[k].pointVelocity(xMid),
+                                  mid[k].pointAcceleration(xMid)};
+        });
     }
 
     std::vector<int> motionOfBody_;   // per wall body: its motion, or -1 for a body that stays (fixedWalls)

@@ -8,9 +8,9 @@
 // particles move rigidly with it and carry its velocity and acceleration, which the wall model reads. Its state is
 // part of the simulation (Simulation::bodies) and of every written time.
 #include "case/CaseError.hpp"
-#include "core/ParallelLoops.hpp"
 #include "core/Simulation.hpp"
 #include "effects/BodyContact.hpp"
+#include "effects/DrivenWalls.hpp"
 #include "motion/RigidBodyDynamics.hpp"
 
 #include <Eigen/Eigenvalues>
@@ -232,27 +232,13 @@ private:
         auto& omega = sim.mutableWallAngularVelocity();
         for (std::size_t wall = 0; wall < bodyOfWall_.size(); ++wall)
             if (bodyOfWall_[wall] >= 0) omega[wall] = bodies[static_cast<std::size_t>(bodyOfWall_[wall])].angularVelocity;
-        auto& P = sim.mutableParticles();
-        maxSpeed_ = parallelReduce(
-            P.size(), 0.0,
-            [&](std::size_t w, double speed) {
-                if (P.kind[w] != Kind::wall) return speed;
-                const int index = bodyOfWall_[static_cast<std::size_t>(P.material[w])];
-                if (index < 0) return speed;
-                const auto b = static_cast<std::size_t>(index);
-                const RigidBodyState& body = bodies[b];
-                Vector3 x = Vector3::Zero();
-                x.template head<D>() = P.pos[w];
-                if (h > 0) x = body.centre + turn[b] * (x - from[b]);
-                const Vector3 r = x - body.centre, &omega = body.angularVelocity;
-                const Vector3 v = body.velocity + omega.cross(r);
-                const Vector3 a = body.acceleration + body.angularAcceleration.cross(r) + omega.cross(omega.cross(r));
-                P.pos[w] = x.template head<D>();
-                P.vel[w] = v.template head<D>();
-                P.acc[w] = a.template head<D>();
-                return std::max(speed, v.norm());
-            },
-            [](double a, double b) { return std::max(a, b); });
+        maxSpeed_ = moveDrivenWalls(sim.mutableParticles(), bodyOfWall_, [&](Vector3 x, std::size_t b) {
+            const RigidBodyState& body = bodies[b];
+            if (h > 0) x = body.centre + turn[b] * (x - from[b]);
+            const Vector3 r = x - body.centre, &omega = body.angularVelocity;
+            return WallKinematics{x, body.velocity + omega.cross(r),
+                                  body.acceleration + body.angularAcceleration.cross(r) + omega.cross(omega.cross(r))};
+        });
     }
 
     std::vector<FloatingSpec> specs_;
