@@ -170,12 +170,12 @@ template <int D> void Simulation<D>::updateWallSpeed() {
     wallSpeed_ = maxOverProcesses(wallSpeed_);
 }
 
-template <int D> template <class Pass> void Simulation<D>::pairPass(const Pass& pass) {
-    if (!decomposition_) return pass();
+template <int D> template <class Work> void Simulation<D>::rowWork(const Work& work, int passes) {
+    if (!decomposition_) return work();
     const auto start = std::chrono::steady_clock::now();
-    pass();
+    work();
     work_.seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    ++work_.passes;
+    work_.passes += passes;
 }
 
 template <int D> void Simulation<D>::updateGhosts(unsigned fields) {
@@ -216,18 +216,24 @@ template <int D> void Simulation<D>::refreshNeighbours() {
                 work_.load[i] = static_cast<float>(neighbours_.rowEnd(i) - neighbours_.rowBegin(i) + 1);
             });
         }
+        const long partitions = decomposition_->partitions();
         decomposition_->migrate(P, work_);
+        unsorted_ = unsorted_ || decomposition_->partitions() != partitions;
         work_ = {};
     }
-    if (step_ % setup_.schemes.sortEvery == 0) neighbours_.sortByCell(P);
+    // Particles read from a time directory, or brought by a repartition, lie in file or arrival order: sorted by
+    // cell, the pair passes read neighbours that lie near in memory. The order changes no result.
+    const bool sort = unsorted_ || step_ % setup_.schemes.sortEvery == 0;
+    if (sort) neighbours_.sortByCell(P);
+    unsorted_ = false;
     if (decomposition_) decomposition_->addGhosts(P, neighbours_.cutoff());
-    if (decomposition_ || step_ % setup_.schemes.sortEvery == 0) updateFromDensity();
+    if (decomposition_ || sort) updateFromDensity();
     buildNeighbourLists();
 }
 
 template <int D> void Simulation<D>::buildNeighbourLists() {
     const auto& P = particles_;
-    neighbours_.build(P);
+    rowWork([&] { neighbours_.build(P); }, 0);
     if (bodies_.empty()) return;
     std::vector<std::uint8_t> near(P.nFluid, 0);
     parallelFor(P.nFluid, [&](std::size_t i) {
@@ -431,7 +437,7 @@ void Simulation<D>::acousticStep(double dt, const Geometry& geometry, const Flui
     const unsigned moving = setup_.schemes.geometry == GeometryMode::updated ? ghostPositions : 0u;
     if (decomposition_) updateGhosts(ghostDensities | moving);
     auto passes = [&](const auto& scheme) {
-        pairPass([&] { parallelFor(n, [&](std::size_t i) { P.acc[i] = momentum(in, scheme, geometry, i); }); });
+        rowWork([&] { parallelFor(n, [&](std::size_t i) { P.acc[i] = momentum(in, scheme, geometry, i); }); }, 1);
         if (!bodies_.empty()) {
             takeBodyLoads(in, scheme, geometry);
             for (auto& e : effects_) e->respondToFluid(*this, dt);
@@ -441,7 +447,7 @@ void Simulation<D>::acousticStep(double dt, const Geometry& geometry, const Flui
             P.pos[i] += 0.5 * dt * P.vel[i];
         });
         if (decomposition_) updateGhosts(ghostVelocities | moving);
-        pairPass([&] { parallelFor(n, [&](std::size_t i) { P.drho[i] = continuity(in, scheme, geometry, i); }); });
+        rowWork([&] { parallelFor(n, [&](std::size_t i) { P.drho[i] = continuity(in, scheme, geometry, i); }); }, 1);
     };
     if (setup_.schemes.scheme == SchemeType::riemann)
         passes(RiemannScheme{{setup_.schemes.eta, setup_.schemes.limiter}});

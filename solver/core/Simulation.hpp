@@ -116,8 +116,9 @@ private:
     void computeDivergenceCorrection();
     // A decomposed run's ghosts take `fields` from their owners (then their volumes follow their densities).
     void updateGhosts(unsigned fields);
-    // Runs a pass over the fluid rows; a decomposed run times it, the measure of its speed for the load balance.
-    template <class Pass> void pairPass(const Pass& pass);
+    // Runs work over the fluid rows (a pair pass, counted in `passes`, or the list build, which finds the rows); a
+    // decomposed run times it, the measure of its speed for the load balance.
+    template <class Work> void rowWork(const Work& work, int passes);
     double maxOverProcesses(double value) const { return decomposition_ ? decomposition_->communicator().max(value) : value; }
     double minOverProcesses(double value) const { return decomposition_ ? decomposition_->communicator().min(value) : value; }
 
@@ -141,6 +142,7 @@ private:
     long step_;
     double lastDt_ = 0;
     double skin_ = 0;
+    bool unsorted_ = true;                     // read or shared out since the last reordering by cell
     double wallSpeed_ = 0;                     // the fastest wall particle (Effect::maxWallSpeed)
     std::vector<RigidBodyState> bodies_;
     std::vector<int> bodyOfWall_;              // per wall body: its entry in bodies_, or -1
@@ -149,7 +151,7 @@ private:
     std::vector<BodyLoad> nearLoads_;          // per particle of nearBodies_ and body: its reaction, of the last pass
     StepStatistics stats_;
     std::unique_ptr<Decomposition<D>> decomposition_;
-    Workload work_;                            // decomposed: the pair passes since the last migration
+    Workload work_;                            // decomposed: the row work since the last migration
 };
 
 } // namespace sluice
