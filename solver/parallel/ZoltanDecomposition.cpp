@@ -42,11 +42,12 @@ template <int D> std::size_t bytesPerParticle(unsigned fields) {
     return bytes;
 }
 
-// The fields of particles `index`, which lists them destination by destination (`count` each), array by array.
+// The fields of particles `index`, which lists them destination by destination (`count` each), array by array,
+// into `buffer`.
 template <int D>
-std::vector<char> pack(const Particles<D>& P, const std::vector<std::uint32_t>& index, const std::vector<int>& count,
-                       unsigned fields) {
-    std::vector<char> buffer(index.size() * bytesPerParticle<D>(fields));
+void pack(const Particles<D>& P, const std::vector<std::uint32_t>& index, const std::vector<int>& count,
+          unsigned fields, std::vector<char>& buffer) {
+    buffer.resize(index.size() * bytesPerParticle<D>(fields));
     char* out = buffer.data();
     std::size_t first = 0;
     for (const int n : count) {
@@ -57,7 +58,6 @@ std::vector<char> pack(const Particles<D>& P, const std::vector<std::uint32_t>& 
         });
         first += static_cast<std::size_t>(n);
     }
-    return buffer;
 }
 
 // The inverse of pack: the particles of source after source (`count` each) into P from `at` on.
@@ -259,7 +259,8 @@ public:
         std::vector<std::uint32_t> index;
         for (std::size_t i = 0; i < P.nOwned(); ++i)
             if (wanted(P.pos[i])) index.push_back(static_cast<std::uint32_t>(i));
-        const std::vector<char> buffer = pack(P, index, {static_cast<int>(index.size())}, everyArray);
+        std::vector<char> buffer;
+        pack(P, index, {static_cast<int>(index.size())}, everyArray, buffer);
         const int mine = static_cast<int>(index.size());
         std::vector<int> count(static_cast<std::size_t>(procs));
         MPI_Gather(&mine, 1, MPI_INT, count.data(), 1, MPI_INT, 0, MPI_COMM_WORLD);
@@ -292,9 +293,9 @@ private:
         if (leaving.empty() && std::all_of(arriving.begin(), arriving.end(), [](int n) { return n == 0; }))
             return;   // most steps: nothing to move here, and the layout stays
         const std::size_t bytes = bytesPerParticle<D>(everyArray);
-        const std::vector<char> out = pack(P, leaving, count, everyArray);
-        const std::vector<int> sendBytes = scaled(count, bytes), recvBytes = scaled(arriving, bytes);
-        const std::vector<char> in = transfer(out, sendBytes, recvBytes, migrationTag);
+        std::vector<char> out, in;
+        pack(P, leaving, count, everyArray, out);
+        transfer(out, scaled(count, bytes), scaled(arriving, bytes), migrationTag, in);
         traffic_.migratedBytes += static_cast<double>(out.size());
         std::vector<char> gone(destination.size());
         for (std::size_t i = 0; i < destination.size(); ++i) gone[i] = destination[i] != self;
@@ -306,21 +307,21 @@ private:
     void exchange(Particles<D>& P, std::size_t first, unsigned fields) {
         const auto start = Clock::now();
         const std::size_t bytes = bytesPerParticle<D>(fields);
-        const std::vector<char> out = pack(P, ghostIndex_, ghostCount_, fields);
-        const std::vector<char> in = transfer(out, scaled(ghostCount_, bytes), scaled(ghostSources_, bytes), ghostTag);
-        unpack(P, in.data(), ghostSources_, first, fields);
-        traffic_.bytes += static_cast<double>(out.size());
+        pack(P, ghostIndex_, ghostCount_, fields, ghostsOut_);
+        transfer(ghostsOut_, scaled(ghostCount_, bytes), scaled(ghostSources_, bytes), ghostTag, ghostsIn_);
+        unpack(P, ghostsIn_.data(), ghostSources_, first, fields);
+        traffic_.bytes += static_cast<double>(ghostsOut_.size());
         traffic_.messages += std::count_if(ghostCount_.begin(), ghostCount_.end(), [](int n) { return n > 0; });
         traffic_.seconds += std::chrono::duration<double>(Clock::now() - start).count();
         ++traffic_.exchanges;
     }
 
-    // Sends out's parts (sendBytes each, process by process) and returns what arrives (recvBytes from each), as
-    // messages between the pairs of processes that have something to say only.
-    static std::vector<char> transfer(const std::vector<char>& out, const std::vector<int>& sendBytes,
-                                      const std::vector<int>& recvBytes, int tag) {
+    // Sends out's parts (sendBytes each, process by process) and receives into `in` what arrives (recvBytes from
+    // each), as messages between the pairs of processes that have something to say only.
+    static void transfer(const std::vector<char>& out, const std::vector<int>& sendBytes,
+                         const std::vector<int>& recvBytes, int tag, std::vector<char>& in) {
         const std::vector<int> sendDispl = displacements(sendBytes), recvDispl = displacements(recvBytes);
-        std::vector<char> in(static_cast<std::size_t>(recvDispl.back()));
+        in.resize(static_cast<std::size_t>(recvDispl.back()));
         std::vector<MPI_Request> requests;
         for (std::size_t r = 0; r < recvBytes.size(); ++r)
             if (recvBytes[r] > 0)
@@ -331,7 +332,6 @@ private:
                 MPI_Isend(out.data() + sendDispl[r], sendBytes[r], MPI_BYTE, static_cast<int>(r), tag, MPI_COMM_WORLD,
                           &requests.emplace_back());
         MPI_Waitall(static_cast<int>(requests.size()), requests.data(), MPI_STATUSES_IGNORE);
-        return in;
     }
 
     // RCB over the particles held, each process's part holding its share of the weight: a fluid particle weighs
@@ -462,6 +462,7 @@ private:
     std::vector<std::uint32_t> ghostIndex_;   // the particles this process sends as ghosts, destination by destination
     std::vector<int> ghostCount_;             // per destination
     std::vector<int> ghostSources_;           // ghosts received per source, stored in that order
+    std::vector<char> ghostsOut_, ghostsIn_;  // the exchanges' messages, kept so that a sub-step allocates nothing
     long partitions_ = 0;
     double imbalance_ = 0;
     double walked_ = 0, walkSeconds_ = 0;   // the load the pair passes walked and the seconds, running sums
