@@ -170,12 +170,8 @@ template <int D> void Simulation<D>::updateWallSpeed() {
     wallSpeed_ = maxOverProcesses(wallSpeed_);
 }
 
-template <int D> template <class Work> void Simulation<D>::rowWork(const Work& work, int passes) {
-    if (!decomposition_) return work();
-    const auto start = std::chrono::steady_clock::now();
-    work();
-    work_.seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    work_.passes += passes;
+template <int D> double Simulation<D>::secondsCommunicating() const {
+    return decomposition_->traffic().overheadSeconds() + decomposition_->communicator().seconds();
 }
 
 template <int D> void Simulation<D>::updateGhosts(unsigned fields) {
@@ -233,7 +229,7 @@ template <int D> void Simulation<D>::refreshNeighbours() {
 
 template <int D> void Simulation<D>::buildNeighbourLists() {
     const auto& P = particles_;
-    rowWork([&] { neighbours_.build(P); }, 0);
+    neighbours_.build(P);
     if (bodies_.empty()) return;
     std::vector<std::uint8_t> near(P.nFluid, 0);
     parallelFor(P.nFluid, [&](std::size_t i) {
@@ -368,6 +364,10 @@ template <int D> void Simulation<D>::cachePairGeometry() {
 }
 
 template <int D> void Simulation<D>::advance(double tStop, const std::function<void(double)>& afterSubStep) {
+    // A decomposed run's time balance measures the work of the whole step, each sub-step's function objects
+    // included, not its waits: whatever one process does more than another is then shared out.
+    const auto start = std::chrono::steady_clock::now();
+    const double communicated = decomposition_ ? secondsCommunicating() : 0;
     updateWallSpeed();
     const StepContext step{time_, std::min(advectionStepSize(), tStop - time_)};
     refreshNeighbours();
@@ -404,6 +404,11 @@ template <int D> void Simulation<D>::advance(double tStop, const std::function<v
     time_ = stats_.finite ? tEnd : t;
     lastDt_ = dtAd;
     ++step_;
+    if (decomposition_) {
+        const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        work_.seconds += wall - (secondsCommunicating() - communicated);
+        ++work_.steps;
+    }
 }
 
 template <int D> void Simulation<D>::acousticStep(double dt) {
@@ -437,7 +442,7 @@ void Simulation<D>::acousticStep(double dt, const Geometry& geometry, const Flui
     const unsigned moving = setup_.schemes.geometry == GeometryMode::updated ? ghostPositions : 0u;
     if (decomposition_) updateGhosts(ghostDensities | moving);
     auto passes = [&](const auto& scheme) {
-        rowWork([&] { parallelFor(n, [&](std::size_t i) { P.acc[i] = momentum(in, scheme, geometry, i); }); }, 1);
+        parallelFor(n, [&](std::size_t i) { P.acc[i] = momentum(in, scheme, geometry, i); });
         if (!bodies_.empty()) {
             takeBodyLoads(in, scheme, geometry);
             for (auto& e : effects_) e->respondToFluid(*this, dt);
@@ -447,7 +452,7 @@ void Simulation<D>::acousticStep(double dt, const Geometry& geometry, const Flui
             P.pos[i] += 0.5 * dt * P.vel[i];
         });
         if (decomposition_) updateGhosts(ghostVelocities | moving);
-        rowWork([&] { parallelFor(n, [&](std::size_t i) { P.drho[i] = continuity(in, scheme, geometry, i); }); }, 1);
+        parallelFor(n, [&](std::size_t i) { P.drho[i] = continuity(in, scheme, geometry, i); });
     };
     if (setup_.schemes.scheme == SchemeType::riemann)
         passes(RiemannScheme{{setup_.schemes.eta, setup_.schemes.limiter}});

@@ -116,9 +116,8 @@ private:
     void computeDivergenceCorrection();
     // A decomposed run's ghosts take `fields` from their owners (then their volumes follow their densities).
     void updateGhosts(unsigned fields);
-    // Runs work over the fluid rows (a pair pass, counted in `passes`, or the list build, which finds the rows); a
-    // decomposed run times it, the measure of its speed for the load balance.
-    template <class Work> void rowWork(const Work& work, int passes);
+    // A decomposed run's seconds in the decomposition and in the reductions since the start: its waits.
+    double secondsCommunicating() const;
     double maxOverProcesses(double value) const { return decomposition_ ? decomposition_->communicator().max(value) : value; }
     double minOverProcesses(double value) const { return decomposition_ ? decomposition_->communicator().min(value) : value; }
 
@@ -151,7 +150,7 @@ private:
     std::vector<BodyLoad> nearLoads_;          // per particle of nearBodies_ and body: its reaction, of the last pass
     StepStatistics stats_;
     std::unique_ptr<Decomposition<D>> decomposition_;
-    Workload work_;                            // decomposed: the row work since the last migration
+    Workload work_;                            // decomposed: the work since the last migration
 };
 
 } // namespace sluice

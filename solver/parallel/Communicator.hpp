@@ -30,6 +30,8 @@ public:
     virtual std::string firstMessage(const std::string& message) const = 0;
     // Ends every process of the run at once: for a failure that one process meets alone.
     [[noreturn]] virtual void abort(int status) const = 0;
+    // The seconds this process has spent in the calls above, its waits for the others included.
+    virtual double seconds() const = 0;
 };
 
 } // namespace sluice

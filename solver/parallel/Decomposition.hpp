@@ -25,16 +25,19 @@ struct Traffic {
     double seconds = 0;            // in the exchanges, packing included
     double ghosts = 0;             // summed over the ghost builds (one per advection step)
     long ghostBuilds = 0;
-    double ghostSeconds = 0;       // finding and sending the new ghosts (the exchange within it included above)
+    double ghostSeconds = 0;       // finding the new ghosts (sending them is an exchange, counted above)
     double migrationSeconds = 0;   // migrating and repartitioning
     double migratedBytes = 0;
+    // The decomposition's own seconds, its waits for the other processes included.
+    double overheadSeconds() const { return seconds + ghostSeconds + migrationSeconds; }
 };
 
-// A process's work since the last migration, the measure of its load and speed: each fluid particle's load (its
-// row's pairs and one), how many pair passes walked those rows, and the seconds they took (0: none measured yet).
+// A process's work since the last migration, the measure of its load and speed: each fluid particle's load in a
+// step (its row's pairs and one), the advection steps, and the seconds the process worked in them (0: none
+// measured yet): their wall time less its time in the decomposition and in the reductions, which is waiting.
 struct Workload {
     std::vector<float> load;
-    double passes = 0;
+    double steps = 0;
     double seconds = 0;
 };
 

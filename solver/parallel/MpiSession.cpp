@@ -2,6 +2,7 @@
 
 #include <mpi.h>
 
+#include <chrono>
 #include <cstdlib>
 #include <stdexcept>
 #include <vector>
@@ -11,30 +12,46 @@ namespace sluice {
 namespace {
 
 class MpiCommunicator final : public Communicator {
+    // Adds the seconds of its scope to the communicator's.
+    class Timed {
+    public:
+        explicit Timed(double& seconds) : seconds_(seconds) {}
+        ~Timed() { seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count(); }
+
+    private:
+        double& seconds_;
+        std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
+    };
+
 public:
     int rank() const override { return rank_; }
     int size() const override { return size_; }
     double max(double v) const override { return reduce(v, MPI_MAX); }
     void max(double* values, int n) const override {
+        const Timed timed(seconds_);
         MPI_Allreduce(MPI_IN_PLACE, values, n, MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD);
     }
     double min(double v) const override { return reduce(v, MPI_MIN); }
     double sum(double v) const override { return reduce(v, MPI_SUM); }
     std::int64_t sum(std::int64_t v) const override {
+        const Timed timed(seconds_);
         std::int64_t out = 0;
         MPI_Allreduce(&v, &out, 1, MPI_INT64_T, MPI_SUM, MPI_COMM_WORLD);
         return out;
     }
     bool any(bool v) const override {
+        const Timed timed(seconds_);
         int in = v, out = 0;
         MPI_Allreduce(&in, &out, 1, MPI_INT, MPI_LOR, MPI_COMM_WORLD);
         return out != 0;
     }
     double broadcast(double v) const override {
+        const Timed timed(seconds_);
         MPI_Bcast(&v, 1, MPI_DOUBLE, 0, MPI_COMM_WORLD);
         return v;
     }
     std::vector<double> gatherAll(const std::vector<double>& values) const override {
+        const Timed timed(seconds_);
         const int mine = static_cast<int>(values.size());
         std::vector<int> counts(static_cast<std::size_t>(size_)), offsets(static_cast<std::size_t>(size_), 0);
         MPI_Allgather(&mine, 1, MPI_INT, counts.data(), 1, MPI_INT, MPI_COMM_WORLD);
@@ -45,6 +62,7 @@ public:
         return all;
     }
     std::string firstMessage(const std::string& message) const override {
+        const Timed timed(seconds_);
         // The lowest process with a message sends it to the root.
         const int mine = message.empty() ? size_ : rank_;
         int first = 0;
@@ -64,6 +82,7 @@ public:
         MPI_Recv(out.data(), count, MPI_CHAR, first, 0, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
         return out;
     }
+    double seconds() const override { return seconds_; }
     [[noreturn]] void abort(int status) const override {
         MPI_Abort(MPI_COMM_WORLD, status);
         std::abort();
@@ -76,11 +95,13 @@ public:
 
 private:
     double reduce(double v, MPI_Op op) const {
+        const Timed timed(seconds_);
         double out = 0;
         MPI_Allreduce(&v, &out, 1, MPI_DOUBLE, op, MPI_COMM_WORLD);
         return out;
     }
     int rank_ = 0, size_ = 1;
+    mutable double seconds_ = 0;
 };
 
 } // namespace

@@ -241,11 +241,11 @@ public:
         std::size_t ghosts = 0;
         for (const int n : ghostSources_) ghosts += static_cast<std::size_t>(n);
         P.resize(owned + ghosts);
+        traffic_.ghostSeconds += std::chrono::duration<double>(Clock::now() - start).count();
         exchange(P, owned, everyArray);
         P.nGhost = ghosts;
         traffic_.ghosts += static_cast<double>(ghosts);
         ++traffic_.ghostBuilds;
-        traffic_.ghostSeconds += std::chrono::duration<double>(Clock::now() - start).count();
     }
 
     void updateGhosts(Particles<D>& P, unsigned fields) override { exchange(P, P.nOwned(), fields); }
@@ -370,7 +370,7 @@ private:
         double mine = static_cast<double>(P.nFluid);
         if (!work.load.empty()) mine = std::accumulate(work.load.begin(), work.load.end(), 0.0);
         constexpr double memory = 0.9;
-        walked_ = memory * walked_ + mine * work.passes;
+        walked_ = memory * walked_ + mine * work.steps;
         walkSeconds_ = memory * walkSeconds_ + work.seconds;
         const std::vector<double> both = world_.gatherAll({mine, walkSeconds_ > 0 ? walked_ / walkSeconds_ : 0.0});
         std::vector<double> load, speed;
