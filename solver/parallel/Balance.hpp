@@ -1,6 +1,6 @@
 #pragma once
 // The balance of a partition over processes, from each process's load (its fluid rows' pairs) and speed (load
-// walked per second in its pair passes; 0 where not measured). Balanced by time, a process's share of the load is
+// per second of its work, waits left out; 0 where not measured). Balanced by time, a process's share of the load is
 // its share of the speed, so that the processes, which wait for each other at every exchange, finish together;
 // balanced by pairs, or where a speed is missing, the shares are equal.
 #include "case/CaseFiles.hpp"

@@ -465,7 +465,7 @@ private:
     std::vector<char> ghostsOut_, ghostsIn_;  // the exchanges' messages, kept so that a sub-step allocates nothing
     long partitions_ = 0;
     double imbalance_ = 0;
-    double walked_ = 0, walkSeconds_ = 0;   // the load the pair passes walked and the seconds, running sums
+    double walked_ = 0, walkSeconds_ = 0;   // the rows' load over the steps and the seconds of work, running sums
     Traffic traffic_;
 };
 
