@@ -141,7 +141,7 @@ private:
     long step_;
     double lastDt_ = 0;
     double skin_ = 0;
-    bool unsorted_ = true;                     // read or shared out since the last reordering by cell
+    bool unsorted_ = true;                     // read, shared out or repartitioned since the last sort by cell
     double wallSpeed_ = 0;                     // the fastest wall particle (Effect::maxWallSpeed)
     std::vector<RigidBodyState> bodies_;
     std::vector<int> bodyOfWall_;              // per wall body: its entry in bodies_, or -1
