@@ -225,6 +225,7 @@ template <int D> void TimeLoop<D>::logEnd() const {
         // Each process's traffic, as a mean over the processes.
         const Communicator& world = d->communicator();
         const Traffic t = d->traffic();
+        const double reductions = world.seconds();   // before the sums below add theirs
         auto mean = [&](double x) { return world.sum(x) / world.size(); };
         const double builds = std::max<double>(1.0, static_cast<double>(t.ghostBuilds));
         fmt::print(log_, "Decomposition: {} processes balanced by {}, partitioned {} time(s); imbalance last measured "
@@ -232,10 +233,10 @@ template <int D> void TimeLoop<D>::logEnd() const {
                    100 * d->imbalance());
         fmt::print(log_, "Halo: per process and advection step (means over the processes) {:.0f} ghosts, {:.3g} MB "
                          "sent in {:.3g} messages of {:.3g} exchanges, {:.3g} MB migrated; of the {:.3g} s wall, "
-                         "{:.3g} s in ghost exchanges, {:.3g} s finding the ghosts, {:.3g} s migrating\n",
+                         "{:.3g} s in ghost exchanges, {:.3g} s finding the ghosts, {:.3g} s migrating, {:.3g} s in reductions\n",
                    mean(t.ghosts) / builds, mean(t.bytes) / builds / 1e6, mean(static_cast<double>(t.messages)) / builds,
                    static_cast<double>(t.exchanges) / builds, mean(t.migratedBytes) / builds / 1e6, wall,
-                   mean(t.seconds), mean(t.ghostSeconds), mean(t.migrationSeconds));
+                   mean(t.seconds), mean(t.ghostSeconds), mean(t.migrationSeconds), mean(reductions));
     }
 }
 
