@@ -233,7 +233,8 @@ template <int D> void TimeLoop<D>::logEnd() const {
                    100 * d->imbalance());
         fmt::print(log_, "Halo: per process and advection step (means over the processes) {:.0f} ghosts, {:.3g} MB "
                          "sent in {:.3g} messages of {:.3g} exchanges, {:.3g} MB migrated; of the {:.3g} s wall, "
-                         "{:.3g} s in ghost exchanges, {:.3g} s finding the ghosts, {:.3g} s migrating, {:.3g} s in reductions\n",
+                         "{:.3g} s in ghost exchanges, {:.3g} s finding the ghosts, {:.3g} s migrating, "
+                         "{:.3g} s in reductions\n",
                    mean(t.ghosts) / builds, mean(t.bytes) / builds / 1e6, mean(static_cast<double>(t.messages)) / builds,
                    static_cast<double>(t.exchanges) / builds, mean(t.migratedBytes) / builds / 1e6, wall,
                    mean(t.seconds), mean(t.ghostSeconds), mean(t.migrationSeconds), mean(reductions));
