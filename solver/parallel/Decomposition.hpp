@@ -26,7 +26,7 @@ struct Traffic {
     double ghosts = 0;             // summed over the ghost builds (one per advection step)
     long ghostBuilds = 0;
     double ghostSeconds = 0;       // finding the new ghosts (sending them is an exchange, counted above)
-    double migrationSeconds = 0;   // migrating and repartitioning
+    double migrationSeconds = 0;   // migrating and repartitioning (the gather of the loads is the communicator's)
     double migratedBytes = 0;
     // The decomposition's own seconds, its waits for the other processes included.
     double overheadSeconds() const { return seconds + ghostSeconds + migrationSeconds; }

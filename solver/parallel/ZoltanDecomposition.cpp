@@ -193,6 +193,7 @@ public:
 
     void migrate(Particles<D>& P, const Workload& work) override {
         const auto start = Clock::now();
+        const double reduced = world_.seconds();   // the loads' gather below is the communicator's seconds, not these
         P.resize(P.nOwned());
         P.nGhost = 0;
         const std::vector<double> shares = measureImbalance(P, work);
@@ -205,7 +206,8 @@ public:
                 if (!inside(P.pos[i], 0.0)) destination[i] = owner(P.pos[i]);
             send(P, destination);
         }
-        traffic_.migrationSeconds += std::chrono::duration<double>(Clock::now() - start).count();
+        traffic_.migrationSeconds +=
+            std::chrono::duration<double>(Clock::now() - start).count() - (world_.seconds() - reduced);
     }
 
     void addGhosts(Particles<D>& P, double reach) override {
